@@ -1,0 +1,310 @@
+"""The command line: thin commands that load, run an analysis and render.
+
+Each command resolves the file, loads it, runs the analysis, renders the report (or the JSON,
+or a plot) and exits. Errors of the user's input exit with code 2 and a message on stderr; an
+internal error exits with 1 and, with ``--debug`` or ``AEROTRIM_DEBUG=1``, its traceback.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import os
+import sys
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+from rich.console import Console
+
+from . import __version__
+from . import units as u
+from .errors import AerotrimError, InputError, Problem
+
+app = typer.Typer(
+    name="aerotrim",
+    help="Static stability and trim of conventional aircraft, from TOML aircraft files.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+)
+
+_state = {"debug": bool(os.environ.get("AEROTRIM_DEBUG"))}
+
+
+def _stdout() -> Console:
+    return Console(highlight=False)
+
+
+def _stderr() -> Console:
+    return Console(stderr=True, highlight=False, soft_wrap=True)
+
+
+def handled(fn):
+    """Map the project's errors to exit code 2 and a message; others to exit code 1."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except typer.Exit:
+            raise
+        except AerotrimError as exc:
+            _stderr().print(f"error: {exc}", markup=False)
+            raise typer.Exit(exc.exit_code) from None
+        except Exception as exc:  # an internal error: say so, hide the traceback by default
+            if _state["debug"]:
+                raise
+            _stderr().print(f"internal error: {type(exc).__name__}: {exc}\n"
+                            "This is a bug in aerotrim; run again with --debug (or "
+                            "AEROTRIM_DEBUG=1) for the traceback.", markup=False)
+            raise typer.Exit(1) from None
+
+    return wrapper
+
+
+# ---------------------------------------------------------------------------------------------
+# Options with units
+
+
+def quantity_option(text: Optional[str], option: str, dim: u.Dim, default_unit: str,
+                    positive: bool = False):
+    """Parse an option value; a bare number takes ``default_unit``. ``None`` passes through."""
+    if text is None:
+        return None
+    s = text.strip()
+    try:
+        number, unit = u.parse_quantity(s)
+        if unit.dim == u.DIMENSIONLESS and not s.rstrip().endswith("%"):
+            unit = u.parse_unit(default_unit)
+        if unit.dim != dim:
+            raise u.UnitError(f"the unit has the dimension of {u.dim_name(unit.dim)}, not "
+                              f"{u.dim_name(dim)}")
+        value = number * unit.factor
+    except u.UnitError as exc:
+        raise InputError([Problem(option, f"{text!r} ({exc})",
+                                  f"a {u.dim_name(dim)}, e.g. {option} 200 (in {default_unit})"
+                                  f" or {option} '{u.DIM_EXAMPLES.get(dim, '').split(' (')[0].strip(chr(34))}'",
+                                  f"give a number, optionally with a unit")]) from None
+    if not math.isfinite(value):
+        raise InputError([Problem(option, repr(text), "a finite number", "give a real value")])
+    if positive and value <= 0:
+        raise InputError([Problem(option, repr(text), f"a positive {u.dim_name(dim)}",
+                                  f"give a value greater than zero for {option}")])
+    return value
+
+
+def number_option(text: Optional[str], option: str, lo: float, hi: float):
+    if text is None:
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        raise InputError([Problem(option, repr(text), "a number", f"e.g. {option} 0.28")]) from None
+    if not math.isfinite(value) or not lo <= value <= hi:
+        raise InputError([Problem(option, repr(text), f"a number from {lo:g} to {hi:g}",
+                                  "give a value in that range")])
+    return value
+
+
+AircraftArg = Annotated[str, typer.Argument(
+    help="Aircraft TOML file, or the name of a bundled aircraft (see `aerotrim aircraft`).",
+    show_default=False)]
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of the "
+                                       "report.")]
+PlotOpt = Annotated[Optional[Path], typer.Option(
+    "--plot", help="Write the figures to FILE (.png, .svg or .pdf); see docs/plots.md.",
+    show_default=False)]
+CgOpt = Annotated[Optional[str], typer.Option("--cg", help="Centre of gravity, fraction of the "
+                                              "MAC (overrides aircraft.cg).", show_default=False)]
+AltOpt = Annotated[Optional[str], typer.Option("--altitude", help="ISA pressure altitude, m "
+                                               "unless a unit is given ('5000 ft').",
+                                               show_default=False)]
+
+
+class HingeForm(str, Enum):
+    seed = "seed"
+    textbook = "textbook"
+
+
+class Dead(str, Enum):
+    left = "left"
+    right = "right"
+
+
+def _load(path: str):
+    from .loader import load_aircraft
+
+    return load_aircraft(path)
+
+
+def _emit(res, as_json: bool, plot: Optional[Path], aircraft=None, console=None) -> None:
+    if plot is not None:
+        from .plots import plot_result  # matplotlib only on this path
+
+        written = plot_result(res, plot, aircraft=aircraft)
+    else:
+        written = []
+    if as_json:
+        from .jsonout import dumps
+
+        sys.stdout.write(dumps(res) + "\n")
+    else:
+        from .report import render
+
+        console = console or _stdout()
+        render(res, console)
+        for path in written:
+            console.print(f"figure written: {path}", markup=False, highlight=False)
+    if as_json and written:
+        _stderr().print("figures written: " + ", ".join(map(str, written)), markup=False)
+
+
+@app.command()
+@handled
+def trim(aircraft: AircraftArg,
+         speed: Annotated[Optional[str], typer.Option(help="Flight speed, km/h unless a unit is "
+                                                      "given ('108 kt', '55 m/s').",
+                                                      show_default=False)] = None,
+         power: Annotated[Optional[str], typer.Option(help="Shaft power per engine, kW unless a "
+                                                      "unit is given.", show_default=False)] = None,
+         rpm: Annotated[Optional[str], typer.Option(help="Propeller speed, rpm.",
+                                                    show_default=False)] = None,
+         cg: CgOpt = None, altitude: AltOpt = None,
+         hinge_form: Annotated[HingeForm, typer.Option(
+             "--hinge-form", help="seed: C_He with α_H of (46), including τ_e δe; textbook: "
+             "α_H without the elevator's contribution.")] = HingeForm.seed,
+         json: JsonOpt = False, plot: PlotOpt = None) -> None:
+    """Cruise trim (question 2): α_B, δe, tail load, hinge moments."""
+    from .analyses.trim import trim as run
+
+    args = dict(speed=quantity_option(speed, "--speed", u.SPEED, "km/h", True),
+                power=quantity_option(power, "--power", u.POWER, "kW", True),
+                rpm=quantity_option(rpm, "--rpm", u.ANGULAR_SPEED, "rpm", True),
+                cg=number_option(cg, "--cg", -1.0, 2.0),
+                altitude=quantity_option(altitude, "--altitude", u.LENGTH, "m"))
+    _check_altitude(args["altitude"])
+    ac = _load(aircraft)
+    _emit(run(ac, hinge_form=hinge_form.value, **args), json, plot, ac)
+
+
+@app.command("neutral-point")
+@handled
+def neutral_point(aircraft: AircraftArg, cg: CgOpt = None, json: JsonOpt = False,
+                  plot: PlotOpt = None) -> None:
+    """Stick-fixed and stick-free neutral points with and without N_p (question 4)."""
+    from .analyses.neutral import neutral_point as run
+
+    xcg = number_option(cg, "--cg", -1.0, 2.0)
+    ac = _load(aircraft)
+    _emit(run(ac, cg=xcg), json, plot, ac)
+
+
+@app.command()
+@handled
+def flaps(aircraft: AircraftArg,
+          delta_alpha0: Annotated[Optional[str], typer.Option(
+              "--delta-alpha0", help="Mean change of the zero-lift angle of the flapped "
+              "sections, deg unless a unit is given.", show_default=False)] = None,
+          json: JsonOpt = False, plot: PlotOpt = None) -> None:
+    """Zero-lift angle and fuselage moment with flaps down (question 3)."""
+    from .analyses.flaps import flaps as run
+
+    d = quantity_option(delta_alpha0, "--delta-alpha0", u.ANGLE, "deg")
+    if d is not None and abs(d) >= 0.7:
+        raise InputError([Problem("--delta-alpha0", repr(delta_alpha0),
+                                  "a change smaller than 40 deg in magnitude",
+                                  "give the mean Δα0L of the flapped sections, e.g. -4")])
+    ac = _load(aircraft)
+    _emit(run(ac, delta_alpha0=d), json, plot, ac)
+
+
+@app.command()
+@handled
+def oei(aircraft: AircraftArg,
+        speed: Annotated[Optional[str], typer.Option(help="Flight speed, km/h unless a unit is "
+                                                     "given.", show_default=False)] = None,
+        eta_p: Annotated[Optional[str], typer.Option("--eta-p", help="Propulsive efficiency of "
+                                                     "the live engine.",
+                                                     show_default=False)] = None,
+        beta: Annotated[Optional[str], typer.Option(help="Sideslip angle, deg unless a unit is "
+                                                    "given.", show_default=False)] = None,
+        dead: Annotated[Optional[Dead], typer.Option(help="Inoperative engine.",
+                                                     show_default=False)] = None,
+        altitude: AltOpt = None, json: JsonOpt = False, plot: PlotOpt = None) -> None:
+    """Trim with one engine inoperative (question 5): thrust, power, rudder, aileron."""
+    from .analyses.oei import oei as run
+
+    b = quantity_option(beta, "--beta", u.ANGLE, "deg")
+    if b is not None and abs(b) >= 0.5:
+        raise InputError([Problem("--beta", repr(beta), "a sideslip below 28 deg in magnitude",
+                                  "give a small sideslip angle, e.g. --beta 2")])
+    args = dict(speed=quantity_option(speed, "--speed", u.SPEED, "km/h", True),
+                eta_p=number_option(eta_p, "--eta-p", 1e-6, 1.0), beta=b,
+                dead=dead.value if dead else None,
+                altitude=quantity_option(altitude, "--altitude", u.LENGTH, "m"))
+    _check_altitude(args["altitude"])
+    ac = _load(aircraft)
+    _emit(run(ac, **args), json, plot, ac)
+
+
+@app.command("aircraft")
+@handled
+def aircraft_cmd(show: Annotated[Optional[str], typer.Option(
+        "--show", help="Print the file of this bundled aircraft.", show_default=False)] = None
+                 ) -> None:
+    """List the bundled aircraft (or print one with --show)."""
+    from .loader import bundled_aircraft, load_aircraft, resolve
+
+    if show:
+        sys.stdout.write(resolve(show).read_text(encoding="utf-8"))
+        return
+    console = _stdout()
+    for path in bundled_aircraft():
+        ac = load_aircraft(path)
+        console.print(f"{path.stem:<16} {ac.name}", markup=False)
+
+
+@app.command()
+@handled
+def explain(term: Annotated[str, typer.Argument(help="An equation label (44, 42a, A12), a "
+                                                "quantity key (alpha_B) or a symbol (x_N).")],
+            aircraft: Annotated[Optional[str], typer.Option(
+                "--aircraft", help="Also show the numbers for this aircraft.",
+                show_default=False)] = None) -> None:
+    """Explain an equation: formula, dependencies, units, source, command."""
+    from .explain import explain as run
+
+    ac = _load(aircraft) if aircraft else None
+    run(term, _stdout(), ac)
+
+
+def _check_altitude(h) -> None:
+    if h is not None and not -500.0 <= h <= 20000.0:
+        raise InputError([Problem("--altitude", f"{h:g} m", "an altitude from -500 m to 20 km "
+                                  "(the ISA model used)", "give a pressure altitude in range")])
+
+
+def _version(value: bool) -> None:
+    if value:
+        print(f"aerotrim {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(debug: Annotated[bool, typer.Option("--debug", help="Show tracebacks of internal "
+                                              "errors.")] = False,
+          version: Annotated[bool, typer.Option("--version", callback=_version, is_eager=True,
+                                                help="Print the version.")] = False) -> None:
+    if debug:
+        _state["debug"] = True
+
+
+def main() -> None:
+    app()
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

@@ -1,0 +1,55 @@
+"""The JSON document of a result (``--json``): SI values, angles in radians.
+
+Schema in docs/json-output.md.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+import numpy as np
+
+from . import __version__
+from . import units as u
+from .result import Result
+
+
+def _plain(v: Any) -> Any:
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_plain(x) for x in v]
+    return v
+
+
+def to_dict(res: Result) -> dict[str, Any]:
+    quantities = []
+    for q in res.quantities.values():
+        eq = q.equation
+        value = q.value
+        if eq.dim == u.ANGULAR_SPEED:  # the one non-SI spelling: rpm
+            value = u.from_si(np.asarray(value), "rpm")
+        quantities.append(dict(key=q.key, symbol=q.symbol, eq=q.eq, value=_plain(value),
+                               unit=q.unit, description=q.description, origin=q.origin,
+                               group=q.group))
+    return {
+        "aerotrim": __version__,
+        "command": res.command,
+        "aircraft": {"name": res.aircraft_name, "file": res.aircraft_file},
+        "conditions": _plain(res.conditions),
+        "options": dict(res.options),
+        "quantities": quantities,
+        "answers": [dict(item=a.item, text=a.text, keys=list(a.keys)) for a in res.answers],
+        "warnings": list(res.warnings),
+        "notes": list(res.notes),
+        "series": _plain(res.series),
+    }
+
+
+def dumps(res: Result) -> str:
+    return json.dumps(to_dict(res), ensure_ascii=False, indent=2)

@@ -1,0 +1,1 @@
+"""Bundled aircraft files, installed as the package data ``aerotrim.bundled``."""
