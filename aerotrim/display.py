@@ -25,7 +25,7 @@ DISPLAY: dict[u.Dim, tuple[str, str | None]] = {
     u.MOMENT: ("N*m", None),
     u.ANGULAR_SPEED: ("rpm", None),
     u.ACCELERATION: ("m/s^2", None),
-    (3, 0, 0, 0, 0): ("m^3", None),
+    u.VOLUME: ("m^3", None),
 }
 
 PRETTY = {"m/s^2": "m/s²", "m^2": "m²", "m^3": "m³", "kg/m^3": "kg/m³", "N*m": "N·m", "1/rad": "1/rad",

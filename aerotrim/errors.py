@@ -34,10 +34,11 @@ class InputError(AerotrimError):
         self.problems = list(problems)
         self.source = source
         head = f"{source}: " if source else ""
-        n = len(self.problems)
-        lines = [f"{head}{n} problem{'s' if n != 1 else ''}:" if n > 1 else head.rstrip(": ")]
-        lines = [ln for ln in lines if ln]
-        lines += [f"  - {p}" if n > 1 else str(p) for p in self.problems]
+        if len(self.problems) == 1:
+            lines = [f"{head}{self.problems[0]}"]
+        else:
+            lines = [f"{head}{len(self.problems)} problems:"]
+            lines += [f"  - {p}" for p in self.problems]
         super().__init__("\n".join(lines))
 
 

@@ -16,7 +16,7 @@ PI = np.pi
 
 
 def isa_density(h):
-    """ISA density in the troposphere [kg/m^3] at pressure altitude ``h`` [m] (h <= 11 km).
+    """ISA density [kg/m^3] at the pressure (geopotential) altitude ``h`` [m], up to 20 km.
 
     rho = rho0 (1 - L h / T0)^(g0 / (R L) - 1), with T0 = 288.15 K, L = 0.0065 K/m,
     rho0 = 1.225 kg/m^3 (ICAO Standard Atmosphere, Doc 7488). Above 11 km the isothermal layer
@@ -24,8 +24,8 @@ def isa_density(h):
 
     >>> round(float(isa_density(0.0)), 4)
     1.225
-    >>> round(float(isa_density(3000.0)), 4)
-    0.9093
+    >>> round(float(isa_density(3000.0)), 4)   # U.S. Standard Atmosphere 1976: 0.9091
+    0.9091
     """
     h = np.asarray(h, dtype=float)
     T0, L, R, g0, rho0 = 288.15, 0.0065, 287.05287, 9.80665, 1.225

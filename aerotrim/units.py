@@ -20,6 +20,7 @@ Dim = tuple[int, int, int, int, int]
 DIMENSIONLESS: Dim = (0, 0, 0, 0, 0)
 LENGTH: Dim = (1, 0, 0, 0, 0)
 AREA: Dim = (2, 0, 0, 0, 0)
+VOLUME: Dim = (3, 0, 0, 0, 0)
 MASS: Dim = (0, 1, 0, 0, 0)
 TIME: Dim = (0, 0, 1, 0, 0)
 ANGLE: Dim = (0, 0, 0, 1, 0)
@@ -38,6 +39,7 @@ DIM_NAMES: dict[Dim, str] = {
     DIMENSIONLESS: "dimensionless",
     LENGTH: "length",
     AREA: "area",
+    VOLUME: "volume",
     MASS: "mass",
     TIME: "time",
     ANGLE: "angle",
@@ -229,6 +231,7 @@ SI_UNIT: dict[Dim, str] = {
     DIMENSIONLESS: "",
     LENGTH: "m",
     AREA: "m^2",
+    VOLUME: "m^3",
     MASS: "kg",
     TIME: "s",
     ANGLE: "rad",

@@ -1,0 +1,61 @@
+"""Figures are written headless, are valid files, and plot the computed quantities."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from aerotrim.cli import app
+
+pytest.importorskip("matplotlib")
+runner = CliRunner()
+MAGIC = {".png": b"\x89PNG", ".pdf": b"%PDF", ".svg": b"<?xml"}
+
+
+@pytest.mark.parametrize("command", ["trim", "neutral-point", "flaps", "oei"])
+@pytest.mark.parametrize("ext", [".png", ".svg", ".pdf"])
+def test_figures_are_valid_files(tmp_path, command, ext):
+    out = tmp_path / f"{command}{ext}"
+    r = runner.invoke(app, [command, "twin", "--plot", str(out)])
+    assert r.exit_code == 0, r.output
+    assert out.read_bytes().startswith(MAGIC[ext])
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporary left
+
+
+def test_trim_line_crosses_zero_at_trim_alpha(trim_result):
+    s = trim_result.series["cm_vs_alpha"]
+    y = s["lines"][s["trim_line"]]
+    x = s["x"]
+    crossing = np.interp(0.0, y[::-1], x[::-1])  # C_M decreases with α
+    # the trim line is drawn at δe rounded to 0.01 deg: the crossing moves by a22/a21·Δδe
+    assert crossing == pytest.approx(trim_result.alpha_B, abs=math.radians(0.01))
+
+
+def test_hinge_lines_have_the_slope_of_table_4(trim_result):
+    s = trim_result.series["hinge_vs_alpha_H"]
+    for y in s["lines"].values():
+        slope = np.polyfit(np.degrees(s["x"]), y, 1)[0]
+        assert slope == pytest.approx(-0.0076, rel=1e-9)           # C_Hα,e, Table 4
+    lines = list(s["lines"].values())
+    # δe = −5° against the trim δe: offset C_Hδe,e · Δδe, Table 4
+    d_trim = math.degrees(trim_result.delta_e)
+    assert lines[1][0] - lines[0][0] == pytest.approx(-0.0140 * (-5 - d_trim),
+                                                      rel=1e-6)
+
+
+def test_fuselage_lines(flaps_result):
+    s = flaps_result.series["fuselage_cm"]
+    x = s["x"]
+    up = np.interp(0.0, x, s["lines"]["flaps up"])
+    assert up == pytest.approx(-0.059)                                # Table 2, C_M0,f
+    down = s["lines"]["flaps down"]
+    assert down[0] - s["lines"]["flaps up"][0] == pytest.approx(-0.0664 + 0.059, abs=5e-5)
+
+
+def test_neutral_point_slopes_are_the_margins(np_result):
+    s = np_result.series["cm_vs_cl"]
+    slope = np.polyfit(s["x"], s["lines"]["stick fixed, with N_p"], 1)[0]
+    assert slope == pytest.approx(-np_result.SM)
