@@ -16,7 +16,6 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from rich.console import Console
 
 from . import __version__
 from . import units as u
@@ -34,12 +33,14 @@ app = typer.Typer(
 _state = {"debug": bool(os.environ.get("AEROTRIM_DEBUG"))}
 
 
-def _stdout() -> Console:
+def _stdout():
+    from rich.console import Console  # only for a terminal: not on the piped or --json path
+
     return Console(highlight=False)
 
 
-def _stderr() -> Console:
-    return Console(stderr=True, highlight=False, soft_wrap=True)
+def _error(text: str) -> None:
+    print(text, file=sys.stderr)
 
 
 def handled(fn):
@@ -52,14 +53,14 @@ def handled(fn):
         except typer.Exit:
             raise
         except AerotrimError as exc:
-            _stderr().print(f"error: {exc}", markup=False)
+            _error(f"error: {exc}")
             raise typer.Exit(exc.exit_code) from None
         except Exception as exc:  # an internal error: say so, hide the traceback by default
             if _state["debug"]:
                 raise
-            _stderr().print(f"internal error: {type(exc).__name__}: {exc}\n"
-                            "This is a bug in aerotrim; run again with --debug (or "
-                            "AEROTRIM_DEBUG=1) for the traceback.", markup=False)
+            _error(f"internal error: {type(exc).__name__}: {exc}\n"
+                   "This is a bug in aerotrim; run again with --debug (or AEROTRIM_DEBUG=1) "
+                   "for the traceback.")
             raise typer.Exit(1) from None
 
     return wrapper
@@ -140,7 +141,25 @@ def _load(path: str):
     return load_aircraft(path)
 
 
-def _emit(res, as_json: bool, plot: Optional[Path], aircraft=None, console=None) -> None:
+def _styled() -> bool:
+    """Styles only on a terminal, and never with NO_COLOR set."""
+    return sys.stdout.isatty() and not os.environ.get("NO_COLOR")
+
+
+def _report(res) -> None:
+    if _styled():
+        from .report import render
+
+        render(res, _stdout())
+    else:
+        import shutil
+
+        from .report import render_plain
+
+        render_plain(res, sys.stdout, shutil.get_terminal_size((80, 24)).columns)
+
+
+def _emit(res, as_json: bool, plot: Optional[Path], aircraft=None) -> None:
     if plot is not None:
         from .plots import plot_result  # matplotlib only on this path
 
@@ -152,14 +171,11 @@ def _emit(res, as_json: bool, plot: Optional[Path], aircraft=None, console=None)
 
         sys.stdout.write(dumps(res) + "\n")
     else:
-        from .report import render
-
-        console = console or _stdout()
-        render(res, console)
+        _report(res)
         for path in written:
-            console.print(f"figure written: {path}", markup=False, highlight=False)
+            print(f"figure written: {path}")
     if as_json and written:
-        _stderr().print("figures written: " + ", ".join(map(str, written)), markup=False)
+        _error("figures written: " + ", ".join(map(str, written)))
 
 
 @app.command()
@@ -261,10 +277,8 @@ def aircraft_cmd(show: Annotated[Optional[str], typer.Option(
     if show:
         sys.stdout.write(resolve(show).read_text(encoding="utf-8"))
         return
-    console = _stdout()
     for path in bundled_aircraft():
-        ac = load_aircraft(path)
-        console.print(f"{path.stem:<16} {ac.name}", markup=False)
+        print(f"{path.stem:<16} {load_aircraft(path).name}")
 
 
 @app.command()
@@ -278,7 +292,7 @@ def explain(term: Annotated[str, typer.Argument(help="An equation label (44, 42a
     from .explain import explain as run
 
     ac = _load(aircraft) if aircraft else None
-    run(term, _stdout(), ac)
+    sys.stdout.write(run(term, ac))
 
 
 def _check_altitude(h) -> None:

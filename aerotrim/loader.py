@@ -7,10 +7,9 @@ the key path, what was found, what was expected and how to fix it.
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import math
 import tomllib
-from importlib import resources
+from importlib.util import find_spec
 from pathlib import Path
 from typing import Any
 
@@ -27,8 +26,13 @@ BUNDLED_PACKAGE = "aerotrim.bundled"
 
 
 def bundled_dir() -> Path:
-    """The folder of the bundled aircraft files (installed as package data)."""
-    return Path(str(resources.files(BUNDLED_PACKAGE)))
+    """The folder of the bundled aircraft files (installed as package data).
+
+    Found through the import system, so that it works for regular and editable installs
+    (importlib.resources would do the same at several milliseconds of start-up).
+    """
+    spec = find_spec(BUNDLED_PACKAGE)
+    return Path(list(spec.submodule_search_locations)[0])
 
 
 def bundled_aircraft() -> list[Path]:
@@ -46,7 +50,7 @@ def resolve(arg: str | Path) -> Path:
         if candidate.is_file():
             return candidate
     names = [b.stem for b in bundled_aircraft()]
-    near = difflib.get_close_matches(p.stem, names, n=3)
+    near = _close(p.stem, names, n=3)
     hint = f" Did you mean {', '.join(near)}?" if near else ""
     raise InputError([Problem(
         str(arg), "no such file, and no bundled aircraft of that name",
@@ -117,7 +121,7 @@ def _read_table(cls, table: dict, prefix: str, problems: list[Problem]) -> dict[
     allowed = list(fields) + (["overrides"] if cls is Aircraft else [])
     for key in table:
         if key not in allowed:
-            near = difflib.get_close_matches(key, allowed, n=1, cutoff=0.6)
+            near = _close(key, allowed, n=1, cutoff=0.6)
             fix = f"did you mean '{near[0]}'?" if near else (
                 "remove it; the keys allowed here are: " + ", ".join(allowed))
             problems.append(Problem(_join(prefix, key), "an unknown key",
@@ -169,7 +173,7 @@ def _read_value(raw: Any, meta: dict, path: str, problems: list[Problem]) -> Any
                                     f"write {path.rsplit('.', 1)[-1]} = {_example(meta)}"))
             return None
         if meta["choices"] and raw not in meta["choices"]:
-            near = difflib.get_close_matches(raw, meta["choices"], n=1)
+            near = _close(raw, meta["choices"], n=1)
             problems.append(Problem(path, _show(raw), "one of " + ", ".join(meta["choices"]),
                                     f"did you mean '{near[0]}'?" if near else
                                     "use one of the values listed"))
@@ -210,7 +214,7 @@ def _read_overrides(table: Any, problems: list[Problem]) -> dict[str, float]:
     for key, raw in table.items():
         path = f"overrides.{key}"
         if key not in OVERRIDABLE:
-            near = difflib.get_close_matches(key, list(OVERRIDABLE), n=1, cutoff=0.6)
+            near = _close(key, list(OVERRIDABLE), n=1, cutoff=0.6)
             problems.append(Problem(path, "an unknown quantity",
                                     "the key of an estimated quantity that may be given "
                                     "(docs/aircraft-format.md lists them)",
@@ -257,6 +261,12 @@ def _cross_checks(ac: Aircraft, problems: list[Problem]) -> None:
 
 # ---------------------------------------------------------------------------------------------
 # Message helpers
+
+
+def _close(word: str, candidates, n: int = 1, cutoff: float = 0.6) -> list[str]:
+    import difflib  # only on the error path
+
+    return difflib.get_close_matches(word, list(candidates), n=n, cutoff=cutoff)
 
 
 def _join(prefix: str, key: str) -> str:

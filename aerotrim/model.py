@@ -52,7 +52,7 @@ def section(cls, doc: str, *, required: bool = True):
 D = u.DIMENSIONLESS
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Aileron:
     eta_inner: float = spec(D, "η_inner", "Inner end of the aileron, fraction of the semispan",
                             ge=0.0, lt=1.0, seed="Table 3")
@@ -71,7 +71,7 @@ class Aileron:
         required=False, gt=0.0, le=1.5708)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Flap:
     eta_inner: float = spec(D, "η_flap,inner", "Inner end of the flaps, fraction of the semispan",
                             ge=0.0, lt=1.0, seed="Q3")
@@ -90,7 +90,7 @@ class Flap:
         "assumes it equal to the flaps-up slope when absent", required=False, seed="eq. (54)")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Wing:
     span: float = spec(u.LENGTH, "b", "Wing span", gt=0.0, seed="Table 3")
     root_chord: float = spec(u.LENGTH, "c_r", "Root chord (trapezoidal planform)", gt=0.0,
@@ -119,7 +119,7 @@ class Wing:
     flap: Flap | None = section(Flap, "Flaps (question 3); needed by `flaps`", required=False)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Fuselage:
     cm0: float = spec(D, "C_M0,f", "Zero-lift pitching moment of the fuselage in the presence "
                       "of the wing", ge=-1.0, le=1.0, seed="Table 2")
@@ -130,7 +130,7 @@ class Fuselage:
                                  required=False, seed="Table 2")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class HorizontalTail:
     area: float | None = spec(u.AREA, "S_H", "Reference area; computed from span, root chord "
                               "and taper (16) when absent, checked against them when given",
@@ -166,7 +166,7 @@ class HorizontalTail:
         required=False, gt=0.0, le=1.5708)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class VerticalTail:
     area: float = spec(u.AREA, "S_V", "Reference area", gt=0.0, seed="Table 5")
     arm: float = spec(u.LENGTH, "l_V", "Distance of the fin aerodynamic centre aft of the cg",
@@ -186,7 +186,7 @@ class VerticalTail:
         required=False, gt=0.0, le=1.5708)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Propulsion:
     type: str = spec(D, "", "Kind of propulsor: `propeller` (thrust and normal force N_p), "
                      "`jet` (thrust only) or `none` (a glider: no propulsive terms)",
@@ -217,7 +217,7 @@ class Propulsion:
                                     "requirement beyond it is a warning", required=False, gt=0.0)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Cruise:
     speed: float = spec(u.SPEED, "V", "Cruise speed (question 2); `--speed` overrides",
                         gt=0.0, seed="Q2")
@@ -227,7 +227,7 @@ class Cruise:
                              "overrides", required=False, gt=0.0, seed="Q2")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class EngineOut:
     speed: float = spec(u.SPEED, "V∗", "Speed with one engine inoperative (question 5); "
                         "`--speed` overrides", gt=0.0, seed="Q5")
@@ -241,7 +241,7 @@ class EngineOut:
                             seed="Q5", example="left")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Conditions:
     altitude: float = spec(u.LENGTH, "h", "Pressure altitude (ISA); `--altitude` overrides",
                            required=False, default=0.0, ge=-500.0, le=20000.0)
@@ -251,7 +251,7 @@ class Conditions:
                           required=False, default=u.G0, gt=0.0)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class GlobalData:
     mass: float = spec(u.MASS, "m", "Total mass", gt=0.0, seed="Table 1")
     cd0: float = spec(D, "C_D0", "Zero-lift drag coefficient", ge=0.0, lt=1.0, seed="Table 1")
@@ -263,7 +263,7 @@ class GlobalData:
                                 "warning", required=False, gt=0.0, le=5.0)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Aircraft:
     name: str = spec(D, "", "Name shown in reports", example="Light twin", text=True)
     description: str | None = spec(D, "", "Free text", required=False, example="…", text=True)

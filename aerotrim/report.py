@@ -1,15 +1,18 @@
-"""The terminal report: a worked solution rendered from a :class:`Result` with rich.
+"""The terminal report: a worked solution rendered from a :class:`Result`.
 
-Nothing here computes physics: every number comes from a recorded quantity.
+Nothing here computes physics: every number comes from a recorded quantity. The rows are laid
+out here (fixed columns, the description wrapped to the width) as styled segments; on a
+terminal rich prints them with their styles (and honours NO_COLOR), when piped they are written
+as plain text without loading rich at all. A rich Table per group renders several times slower,
+which the start-up time of every command would pay.
 """
 
 from __future__ import annotations
 
-from rich import box
-from rich.console import Console
-from rich.panel import Panel
-from rich.table import Table
-from rich.text import Text
+import textwrap
+
+import unicodedata
+from typing import TextIO
 
 from . import units as u
 from .display import fmt, sig
@@ -30,6 +33,10 @@ COND_LABELS = {
     "propulsive_efficiency": ("η_p,∗", u.DIMENSIONLESS),
 }
 
+#: quantities that are fractions: shown with their percentage beside
+PERCENT = ("L_H_ratio", "SM", "SM_free", "x_N_error", "x_Nfree_error", "S_flap_diff", "dx_N_Np")
+GAP = "  "
+
 
 def conditions_text(res: Result) -> str:
     parts = []
@@ -45,58 +52,111 @@ def conditions_text(res: Result) -> str:
     return ", ".join(parts)
 
 
-def render(res: Result, console: Console) -> None:
-    """Print the whole report of one result on ``console``."""
-    title = TITLES.get(res.command, res.command)
-    console.print(Panel(Text.assemble((f"{title}\n", "bold"), f"{res.aircraft_name}",
-                                      (f"  ({res.aircraft_file})", "dim")),
-                        box=box.ROUNDED, expand=False))
-    console.print(Text("Conditions: ", style="bold") + Text(conditions_text(res)))
+class Segments:
+    """Text with styles, the common form of the rich and the plain output."""
+
+    def __init__(self) -> None:
+        self.parts: list[tuple[str, str | None]] = []
+
+    def append(self, text: str, style: str | None = None) -> None:
+        self.parts.append((text, style))
+
+    def plain(self) -> str:
+        return "".join(t for t, _ in self.parts)
+
+
+def cell_len(text: str) -> int:
+    """Terminal columns of ``text``: combining marks (the bar of c̄, the hat of x̂) take none."""
+    return sum(0 if unicodedata.combining(ch) else 2 if unicodedata.east_asian_width(ch) in "WF"
+               else 1 for ch in text)
+
+
+def _pad(text: str, width: int, right: bool = False) -> str:
+    fill = " " * max(width - cell_len(text), 0)
+    return fill + text if right else text + fill
+
+
+def _wrap(text: str, width: int) -> list[str]:
+    return textwrap.wrap(text, max(width, 10)) or [""]
+
+
+def _paragraphs(out: Segments, items: list[tuple[str, str]], width: int, style: str) -> None:
+    """Hanging-indent paragraphs: a bold lead (answer item, bullet) and wrapped text."""
+    lead_w = max((cell_len(lead) for lead, _ in items), default=0)
+    for lead, text in items:
+        lines = _wrap(text, width - lead_w - 3)
+        out.append(" " + _pad(lead, lead_w) + "  ", style=style)
+        out.append(lines[0] + "\n")
+        for line in lines[1:]:
+            out.append(" " * (lead_w + 3) + line + "\n")
+
+
+def render(res: Result, console) -> None:
+    """Print the whole report of one result on a rich ``console``."""
+    from rich.text import Text
+
+    text = Text()
+    for part, style in segments(res, console.width).parts:
+        text.append(part, style=style)
+    console.print(text, soft_wrap=True, end="")
+
+
+def render_plain(res: Result, file: TextIO, width: int = 80) -> None:
+    """Write the report as plain text (no styles, no rich)."""
+    file.write(segments(res, width).plain())
+
+
+def segments(res: Result, width: int = 80) -> Segments:
+    """The report laid out for ``width`` columns."""
+    width = max(width, 60)
+    out = Segments()
+    out.append(TITLES.get(res.command, res.command) + "\n", style="bold")
+    out.append(res.aircraft_name, style="bold")
+    out.append(f"  ({res.aircraft_file})\n", style="dim")
+    for line in _wrap("Conditions: " + conditions_text(res), width):
+        out.append(line + "\n")
     for name, value in res.options.items():
-        console.print(Text(f"Option {name}: ", style="bold") + Text(value))
-    groups = res.groups()
+        out.append(f"Option {name}: {value}\n")
+
     rows = [(f"({q.eq})", q.symbol, q.description, _value(q.value, q.equation.dim, q.key),
-             "*" if q.origin == "given" else "") for _, qs in groups for q in qs]
-    widths = [max(len(r[i]) for r in rows) for i in (0, 1, 3)]
+             "*" if q.origin == "given" else " ") for q in res.quantities.values()]
+    w_eq = max(cell_len(r[0]) for r in rows)
+    w_sym = max(cell_len(r[1]) for r in rows)
+    w_val = max(cell_len(r[3]) for r in rows)
+    w_desc = min(width - (w_eq + w_sym + w_val + 1 + 4 * len(GAP)),
+                 max(cell_len(r[2]) for r in rows))
+    indent = " " * (w_eq + w_sym + 2 * len(GAP))
+    out.append("\n")
+    out.append(_pad("Eq.", w_eq, True) + GAP + _pad("Symbol", w_sym) + GAP
+               + _pad("Quantity", w_desc) + GAP + _pad("Value", w_val, True) + "\n", style="bold")
+    out.append("─" * (width - 1) + "\n", style="dim")
     it = iter(rows)
-    for i, (group, quantities) in enumerate(groups):
-        table = Table(title=group, title_justify="left", title_style="bold cyan",
-                      box=box.SIMPLE_HEAD, pad_edge=False, show_header=i == 0,
-                      show_edge=False, expand=True)
-        table.add_column("Eq.", justify="right", style="bold", no_wrap=True, min_width=widths[0])
-        table.add_column("Symbol", no_wrap=True, min_width=widths[1])
-        table.add_column("Quantity", ratio=1, min_width=16)
-        table.add_column("Value", justify="right", no_wrap=True, min_width=widths[2])
-        table.add_column("", no_wrap=True, style="dim", min_width=1)
+    for i, (group, quantities) in enumerate(res.groups()):
+        out.append(("\n" if i else "") + group + "\n", style="bold cyan")
         for _ in quantities:
-            table.add_row(*next(it))
-        console.print(table)
-    console.print(Text("  * given in the aircraft file or the options; all other values are "
-                       "estimated by the equation named", style="dim"))
+            eq, sym, desc, val, mark = next(it)
+            lines = _wrap(desc, w_desc)
+            out.append(_pad(eq, w_eq, True), style="bold")
+            out.append(GAP + _pad(sym, w_sym) + GAP + _pad(lines[0], w_desc) + GAP
+                       + _pad(val, w_val, True))
+            out.append((GAP + mark if mark.strip() else "") + "\n", style="dim")
+            for line in lines[1:]:
+                out.append(indent + line + "\n")
+    footnote = ("* given in the aircraft file or the options; every other value is estimated "
+                "by the equation named.")
+    out.append("\n" + "\n".join(_wrap(footnote, width - 1)) + "\n", style="dim")
     if res.answers:
-        table = Table(title="Answers", title_justify="left", title_style="bold green",
-                      box=box.SIMPLE_HEAD, show_header=False, pad_edge=False)
-        table.add_column("", style="bold green", no_wrap=True)
-        table.add_column("", ratio=1)
-        for a in res.answers:
-            table.add_row(a.item, a.text)
-        console.print(table)
+        out.append("\nAnswers\n", style="bold green")
+        _paragraphs(out, [(a.item, a.text) for a in res.answers], width, "bold green")
     for title, items, style in (("Warnings", res.warnings, "bold yellow"),
                                 ("Notes", res.notes, "bold")):
         if items:
-            grid = Table.grid(padding=(0, 1))
-            grid.add_column(no_wrap=True)
-            grid.add_column(ratio=1)
-            for item in items:
-                grid.add_row("  •", item)
-            console.print(Text(title, style=style))
-            console.print(grid)
+            out.append(f"\n{title}\n", style=style)
+            _paragraphs(out, [("•", item) for item in items], width, style)
+    return out
 
 
 def _value(value, dim, key: str) -> str:
-    if key in ("L_H_ratio", "SM", "SM_free", "x_N_error", "x_Nfree_error", "S_flap_diff",
-               "dx_N_Np"):
-        if not hasattr(value, "__len__"):
-            return f"{sig(value, 4)}  ({sig(100 * value, 3)}%)"
+    if key in PERCENT and not hasattr(value, "__len__"):
+        return f"{sig(value, 4)} ({sig(100 * value, 3)}%)"
     return fmt(value, dim, 4)
-
