@@ -258,10 +258,12 @@ def solve_2x2(a11_, a12_, a21_, a22_, b1_, b2_):
 
     Returns (x1, x2, det). The caller checks ``det`` for a singular system.
     """
-    det = a11_ * a22_ - a12_ * a21_
+    det = np.asarray(a11_ * a22_ - a12_ * a21_, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
-        x1 = (b1_ * a22_ - a12_ * b2_) / det
-        x2 = (a11_ * b2_ - b1_ * a21_) / det
+        x1 = np.divide(b1_ * a22_ - a12_ * b2_, det)
+        x2 = np.divide(a11_ * b2_ - b1_ * a21_, det)
+    if np.ndim(x1) == 0 and np.ndim(x2) == 0:
+        return float(x1), float(x2), float(det)
     return x1, x2, det
 
 

@@ -66,6 +66,11 @@ def neutral_point(aircraft: Aircraft, *, cg=None) -> Result:
     if free:
         SMf = r.put("SM_free", x_NfNp - xcg)
         r.put("cg_travel_free", SMf * cbar)
+    for name, margin in (("stick fixed", SM), ("stick free", SMf if free else None)):
+        if margin is not None and np.any(margin <= 0):
+            r.warn(f"Static margin {name} {sig(float(np.min(margin)) * 100, 3)}% ≤ 0: the cg is at"
+                   f" or aft of the {name} neutral point — the aircraft is not statically "
+                   f"stable {name}. Move the cg forward or enlarge the tail.")
     if np.ndim(SM) == 0:
         _series(res, Q, free)
         _answers(res, free)

@@ -104,6 +104,10 @@ def trim(aircraft: Aircraft, speed=None, *, power=None, rpm=None, cg=None, altit
             "htail.elevator_tau, htail.area and the tail arm.")
     alpha_B = r.put("alpha_B", alpha_B)
     delta_e = r.put("delta_e", delta_e)
+    if np.any(A21 >= 0):
+        r.warn(f"a21 = C_Mα + dC_M,Np/dα_B = {sig(float(np.max(A21)), 4)} 1/rad ≥ 0: the cg is "
+               "at or aft of the stick-fixed neutral point, so this trim is statically unstable "
+               "(see `aerotrim neutral-point`).")
     if "S_p" in Q:
         r.put("N_p", f.normal_force(q, Q["S_p"].value, p.normal_force_slope,
                                     p.upwash_gradient or 0.0, alpha_B))
