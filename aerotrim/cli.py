@@ -283,6 +283,29 @@ def aircraft_cmd(show: Annotated[Optional[str], typer.Option(
 
 @app.command()
 @handled
+def export(aircraft: AircraftArg,
+           output: Annotated[str, typer.Option("--output", "-o", help="TOML file to write, or "
+                                               "- for stdout.")] = "-") -> None:
+    """Write the validated aircraft as TOML in SI, every default explicit."""
+    from .export import to_toml
+
+    ac = _load(aircraft)
+    text = to_toml(ac)
+    if output == "-":
+        sys.stdout.write(text)
+        return
+    from .files import check_output, write_text
+
+    from .loader import resolve
+
+    path = Path(output)
+    check_output(path, "--output", resolve(aircraft), (".toml",))
+    write_text(path, text)
+    print(f"written: {path}")
+
+
+@app.command()
+@handled
 def explain(term: Annotated[str, typer.Argument(help="An equation label (44, 42a, A12), a "
                                                 "quantity key (alpha_B) or a symbol (x_N).")],
             aircraft: Annotated[Optional[str], typer.Option(

@@ -7,13 +7,11 @@ Lines differ by style and marker as well as colour, so the figures read in black
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError, Problem
+from .files import atomic_path, check_output
 from .result import Result
 
 FORMATS = (".png", ".svg", ".pdf")
@@ -31,32 +29,12 @@ def _plt():
 
 
 def check_target(path: Path, aircraft_file: str = "") -> None:
-    if path.suffix.lower() not in FORMATS:
-        raise InputError([Problem("--plot", str(path), "a file name ending in .png, .svg or "
-                                  ".pdf", "e.g. --plot trim.png")])
-    if aircraft_file and path.exists() and Path(aircraft_file).exists() \
-            and path.resolve() == Path(aircraft_file).resolve():
-        raise InputError([Problem("--plot", str(path), "a file other than the aircraft file",
-                                  "choose another output name")])
-    if not path.parent.exists() if str(path.parent) else False:
-        raise InputError([Problem("--plot", str(path), "a file in an existing folder",
-                                  f"create {path.parent} first")])
+    check_output(path, "--plot", aircraft_file, FORMATS)
 
 
-def save_atomic(fig, path: Path) -> None:
-    """Write through a temporary file in the same folder, then rename: no partial file."""
-    folder = path.parent if str(path.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}-", suffix=path.suffix, dir=folder)
-    os.close(fd)
-    try:
+def save(fig, path: Path) -> None:
+    with atomic_path(path) as tmp:
         fig.savefig(tmp, format=path.suffix[1:].lower(), dpi=150, bbox_inches="tight")
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes the file private; give it a normal mode
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def _lines(ax, series: dict, label_fmt, highlight: str | None = None) -> None:
@@ -173,7 +151,7 @@ def plot_result(res: Result, path: Path, aircraft=None) -> list[Path]:
     fig.suptitle(f"{res.aircraft_name} — aerotrim {res.command}", fontsize=11)
     fig.tight_layout()
     try:
-        save_atomic(fig, path)
+        save(fig, path)
     finally:
         plt.close(fig)
     return [path]

@@ -205,6 +205,8 @@ def to_si(text_or_number: str | float | int, dim: Dim) -> float:
         if dim != DIMENSIONLESS:
             raise UnitError("a bare number has no unit")
         return float(text_or_number)
+    if not isinstance(text_or_number, str):
+        raise UnitError(f"a {type(text_or_number).__name__} is not a number")
     number, unit = parse_quantity(text_or_number)
     if unit.dim != dim:
         raise UnitError(

@@ -151,3 +151,25 @@ def test_explain_unknown_lists_near_matches():
     r = runner.invoke(app, ["explain", "42g"])
     assert r.exit_code == 2
     assert "42" in r.stderr and "near matches" in r.stderr
+
+
+def test_export_round_trips(tmp_path, twin):
+    import aerotrim
+
+    out = tmp_path / "twin-si.toml"
+    r = runner.invoke(app, ["export", "twin", "-o", str(out)])
+    assert r.exit_code == 0, r.output
+    text = out.read_text(encoding="utf-8")
+    assert "1/rad" in text and " deg" not in text          # SI, radians
+    again = aerotrim.load_aircraft(out)
+    a, b = aerotrim.trim(twin), aerotrim.trim(again)
+    for key, q in a.quantities.items():
+        assert b[key].value == pytest.approx(q.value, rel=1e-12), key
+
+
+def test_export_never_overwrites_the_input(tmp_path, twin_text):
+    p = tmp_path / "plane.toml"
+    p.write_text(twin_text, encoding="utf-8")
+    r = runner.invoke(app, ["export", str(p), "-o", str(p)])
+    assert r.exit_code == 2 and "--output" in r.stderr
+    assert p.read_text(encoding="utf-8") == twin_text

@@ -208,3 +208,9 @@ def test_plot_never_overwrites_the_aircraft_file(write):
     before = p.read_bytes()
     assert_input_error(run("trim", p, "--plot", p), "--plot")
     assert p.read_bytes() == before
+
+
+def test_toml_date_is_not_a_number(write):
+    # found by the property tests: a TOML date reached the unit parser as a datetime.date
+    assert_input_error(run("trim", write(replace={'mass = "2500 kg"': "mass = 1979-05-27"})),
+                       "aircraft.mass", "date is not a number")

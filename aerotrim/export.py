@@ -1,0 +1,51 @@
+"""Write a validated aircraft back to TOML, in SI, with every default made explicit.
+
+``aerotrim export AIRCRAFT -o FILE``: what the loader understood, in the form it keeps it
+(angles in rad, slopes per rad, every optional value that has a default). Loading the exported
+file gives the same model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from . import units as u
+from .equations import OVERRIDABLE
+from .model import Aircraft, TOP_LEVEL_NON_SPEC
+
+#: SI spelling for the file (the JSON's "rpm" is not SI)
+FILE_UNIT = {**u.SI_UNIT, u.ANGULAR_SPEED: "rad/s"}
+
+
+def _value(v, meta_dim, text: bool, integer: bool):
+    if text or integer or meta_dim == u.DIMENSIONLESS:
+        return v
+    return f"{v!r} {FILE_UNIT[meta_dim]}"
+
+
+def _table(obj) -> dict:
+    out: dict = {}
+    for f in dataclasses.fields(obj):
+        if f.name in TOP_LEVEL_NON_SPEC:
+            continue
+        v = getattr(obj, f.name)
+        if v is None:
+            continue
+        m = f.metadata
+        if "section" in m:
+            out[f.name] = _table(v)
+        else:
+            out[f.name] = _value(v, m["dim"], m.get("text", False), m["integer"])
+    return out
+
+
+def to_toml(ac: Aircraft) -> str:
+    import tomli_w
+
+    doc = _table(ac)
+    if ac.overrides:
+        doc["overrides"] = {k: _value(v, OVERRIDABLE[k].dim, False, False)
+                            for k, v in ac.overrides.items()}
+    head = (f"# {ac.name}: exported by aerotrim from {ac.source or 'a model'}.\n"
+            "# SI units, angles in radians, every default explicit (docs/aircraft-format.md).\n\n")
+    return head + tomli_w.dumps(doc)
