@@ -283,6 +283,23 @@ def aircraft_cmd(show: Annotated[Optional[str], typer.Option(
 
 @app.command()
 @handled
+def report(aircraft: AircraftArg,
+           output: Annotated[Path, typer.Option("--output", "-o", help="File to write: .md "
+                                                "(LaTeX math, figures as PNG beside it) or .pdf "
+                                                "(needs the pdf extra).", show_default=False)],
+           hinge_form: Annotated[HingeForm, typer.Option(
+               "--hinge-form", help="Hinge-moment form of question 2, as for trim.")
+           ] = HingeForm.seed) -> None:
+    """The whole worked solution, questions 1-5, as Markdown or PDF."""
+    from .document import write_report
+
+    ac = _load(aircraft)
+    for path in write_report(ac, output, hinge_form.value):
+        print(f"written: {path}")
+
+
+@app.command()
+@handled
 def export(aircraft: AircraftArg,
            output: Annotated[str, typer.Option("--output", "-o", help="TOML file to write, or "
                                                "- for stdout.")] = "-") -> None:

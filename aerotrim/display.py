@@ -21,6 +21,7 @@ DISPLAY: dict[u.Dim, tuple[str, str | None]] = {
     u.PRESSURE: ("Pa", None),
     u.DENSITY: ("kg/m^3", None),
     u.LENGTH: ("m", None),
+    u.MASS: ("kg", None),
     u.AREA: ("m^2", None),
     u.MOMENT: ("N*m", None),
     u.ANGULAR_SPEED: ("rpm", None),

@@ -4,6 +4,7 @@ line above the cg, at 3000 m. Checked against a hand calculation written out her
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,48 +15,7 @@ from aerotrim.analyses.neutral import neutral_point
 PI = math.pi
 D = PI / 180
 
-JET = """
-name = "Test jet"
-[aircraft]
-mass = "12000 lb"
-cd0 = 0.024
-oswald = 0.78
-cg = 0.32
-[wing]
-span = "40 ft"
-root_chord = "2.40 m"
-taper_ratio = 0.40
-airfoil_lift_slope = "6.1 1/rad"
-zero_lift_angle = "-2.0 deg"
-incidence = "1.5 deg"
-ac = 0.26
-cm_ac = -0.045
-oswald = 0.82
-[fuselage]
-cm0 = -0.015
-cm_alpha = "0.20 1/rad"
-[htail]
-span = "4.5 m"
-root_chord = "1.5 m"
-taper_ratio = 0.6
-distance_from_wing_ac = "5.6 m"
-airfoil_lift_slope = "6.0 1/rad"
-oswald = 0.8
-dynamic_pressure_ratio = 0.92
-incidence = "-1.0 deg"
-elevator_tau = 0.5
-hinge_alpha = "-0.003 1/deg"
-hinge_delta = "-0.008 1/deg"
-elevator_chord = "0.4 m"
-[propulsion]
-type = "jet"
-engines = 2
-thrust_z = "-0.25 m"
-[cruise]
-speed = "250 kt"
-[conditions]
-altitude = "3000 m"
-"""
+JET = (Path(__file__).parent / "data" / "jet.toml").read_text(encoding="utf-8")
 
 # Hand calculation (SI). ISA density at a geopotential (pressure) altitude of 3000 m:
 # T = 268.65 K, p = 70108.5 Pa (U.S. Standard Atmosphere 1976 tables), rho = p/(R T)

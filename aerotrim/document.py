@@ -1,0 +1,369 @@
+"""The printable worked solution (``aerotrim report AIRCRAFT -o FILE``): Markdown or PDF.
+
+Questions 1-5 in the seed's order. Each quantity is shown as its formula in symbols (from the
+registry, through :mod:`aerotrim.mathfmt`), the values substituted (the recorded values of what
+it depends on), and its result; then the figures, the answers, the notes. Built from the same
+results and registry as the terminal report: nothing is computed here.
+
+``.md`` writes LaTeX math and the figures as PNG files beside it; ``.pdf`` compiles Typst
+markup with the ``typst`` package (the ``pdf`` extra).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import __version__
+from .display import fmt
+from .equations import REGISTRY, Equation
+from .errors import AerotrimError, InputError, Problem
+from .files import atomic_path, check_output, write_text
+from .mathfmt import to_latex, to_typst
+from .model import Aircraft
+from .result import Result
+
+QUESTIONS = [
+    ("1", "Propulsors, trim and pitch stability", None),
+    ("2", "Cruise trim", "trim"),
+    ("3", "Flaps", "flaps"),
+    ("4", "Neutral points", "neutral-point"),
+    ("5", "One engine inoperative", "oei"),
+]
+
+Q1_TEXT = [
+    "Direct effects. A thrust line a distance Z_T below the cg gives the nose-up moment "
+    "C_M,T = T Z_T/(q∞ S c̄) (31): it shifts the trim, and at constant power it grows as the "
+    "aircraft slows down (destabilising in speed for Z_T > 0). A propeller meeting the flow "
+    "at α_p develops a normal force N_p in its disc plane; ahead of the cg (a tractor) its "
+    "moment grows with α and is destabilising, behind it (a pusher) stabilising.",
+    "Indirect effects. The slipstream raises the dynamic pressure at the tail (η_H, and with "
+    "it C_Mδe, grow with power) and strengthens the downwash (dε/dα grows: destabilising); "
+    "ahead of the wing the discs sit in its upwash, α_p = α_B + ε_u, which amplifies N_p by "
+    "1 + dε_u/dα_B; a pusher behind the wing sits in its downwash instead.",
+    "Neutral-point shift. With N_p = 0 at α_B = 0 the n normal forces, X_T ahead of the cg, "
+    "give a moment linear in α_B whose slope (34) adds to C_Mα; from x̂_cg − x̂_N = C_Mα/C_Lα "
+    "(55), the neutral point moves by Δx̂_N = −(dC_M,Np/dα_B)/C_Lα, which is (65) with "
+    "C_Lα ≈ C_Lα,W: negative, a forward shift, for tractors ahead of the cg.",
+]
+Q1_KEYS = ("N_p", "dCM_Np", "dx_N_Np", "x_N_Np")
+
+
+@dataclass
+class Block:
+    kind: str  # heading, para, eq, figure, answers, notes, table
+    text: str = ""
+    level: int = 2
+    eq: Equation | None = None
+    value: str = ""
+    subs: list[str] = field(default_factory=list)
+    rows: list[tuple[str, ...]] = field(default_factory=list)
+    figure: str = ""
+
+
+def _file_meta(path: str):
+    from .model import Aircraft as A
+
+    cls, meta = A, None
+    for part in path.split("."):
+        fields = {f.name: f for f in dataclasses.fields(cls)}
+        f = fields.get(part)
+        if f is None:
+            return None
+        meta = f.metadata
+        cls = meta.get("section", cls)
+    return meta
+
+
+def _substitutions(eq: Equation, res: Result, ac: Aircraft) -> list[str]:
+    from .analyses.common import get
+
+    out = []
+    for dep in eq.depends:
+        if dep in REGISTRY:
+            if dep in res:
+                d = REGISTRY[dep]
+                out.append(f"{d.symbol} = {fmt(res[dep].value, d.dim, 4, False)} ({d.label})")
+        else:
+            v = get(ac, dep)
+            meta = _file_meta(dep)
+            if v is None or meta is None or not isinstance(v, (int, float)):
+                continue
+            sym = meta["symbol"] or dep
+            text = str(v) if meta["integer"] else fmt(v, meta["dim"], 4, False)
+            out.append(f"{sym} = {text}")
+    return out
+
+
+def _seed_notes() -> list[tuple[str, str, str, str]]:
+    # (equation, key, printed, reason): the disagreements of docs/worked-solution-notes.md
+    return [
+        ("26", "CM0", "−0.0344", "substitution with C_Mac,W = −0.0726; the sum of its own "
+         "numbers is −0.0346"),
+        ("42f", "b2", "−0.0842", "follows from (26)"),
+        ("45", "delta_e", "−0.0413 rad", "follows from (42f)"),
+        ("46", "alpha_H", "−0.0200 rad", "arithmetic slip: its own numbers give −0.0215 rad"),
+        ("47", "L_H", "−700 N", "follows from (46)"),
+        ("48", "C_He", "0.0418", "follows from (46)"),
+        ("51", "H_eA", "32.7 N·m", "follows from (48)"),
+        ("65", "dx_N_Np", "+0.019", "sign slip: the formula's leading minus gives a forward "
+         "shift, as the text says"),
+    ]
+
+
+def is_seed_aircraft(ac: Aircraft) -> bool:
+    """True for the bundled seed aircraft (the seed's printed numbers apply to it alone)."""
+    from .export import to_toml
+    from .loader import bundled_dir, load_aircraft
+
+    seed = bundled_dir() / "twin.toml"
+    if not seed.is_file():
+        return False
+    body = lambda a: to_toml(a).split("\n", 2)[2]  # noqa: E731 - without the header
+    return body(ac) == body(load_aircraft(seed))
+
+
+def run_all(ac: Aircraft, hinge_form: str = "seed") -> dict[str, Result | str]:
+    """Each question's result, or the reason it cannot be computed for this aircraft."""
+    from .analyses.flaps import flaps
+    from .analyses.neutral import neutral_point
+    from .analyses.oei import oei
+    from .analyses.trim import trim
+
+    runs = {"trim": lambda: trim(ac, hinge_form=hinge_form), "flaps": lambda: flaps(ac),
+            "neutral-point": lambda: neutral_point(ac), "oei": lambda: oei(ac)}
+    out: dict[str, Result | str] = {}
+    for name, fn in runs.items():
+        try:
+            out[name] = fn()
+        except AerotrimError as exc:
+            out[name] = str(exc)
+    return out
+
+
+def build(ac: Aircraft, results: dict[str, Result | str], figures: dict[str, str]) -> list[Block]:
+    blocks = [Block("heading", f"Worked solution — {ac.name}", level=1),
+              Block("para", f"Aircraft file: {ac.source}. Generated by aerotrim {__version__}; "
+                    "equation numbers in parentheses are the seed's, A-labels aerotrim's own "
+                    "(docs/equations.md). SI inside; angles shown in degrees.")]
+    for number, title, command in QUESTIONS:
+        blocks.append(Block("heading", f"Question {number} — {title}", level=2))
+        if command is None:
+            blocks += [Block("para", t) for t in Q1_TEXT]
+            shown = set()
+            for res in (results.get("trim"), results.get("neutral-point")):
+                if isinstance(res, Result):
+                    for key in Q1_KEYS:
+                        if key in res and key not in shown:
+                            shown.add(key)
+                            blocks.append(_eq_block(res[key].equation, res, ac))
+            continue
+        res = results.get(command)
+        if not isinstance(res, Result):
+            blocks.append(Block("para", f"Not computed for this aircraft: {res}"))
+            continue
+        blocks.append(Block("para", "Conditions: " + _conditions(res) + "."))
+        for group, quantities in res.groups():
+            blocks.append(Block("heading", group, level=3))
+            for q in quantities:
+                blocks.append(_eq_block(q.equation, res, ac))
+        if command in figures:
+            blocks.append(Block("figure", _FIG_CAPTION[command], figure=figures[command]))
+        if res.answers:
+            blocks.append(Block("heading", f"Answers to question {number}", level=3))
+            blocks.append(Block("answers", rows=[(a.item, a.text) for a in res.answers]))
+        if res.warnings:
+            blocks.append(Block("notes", "Warnings", rows=[(w,) for w in res.warnings]))
+        if res.notes:
+            blocks.append(Block("notes", "Notes", rows=[(n,) for n in res.notes]))
+    if is_seed_aircraft(ac):
+        rows = []
+        for label, key, printed, reason in _seed_notes():
+            res = next((r for r in results.values() if isinstance(r, Result) and key in r), None)
+            if res is not None:
+                eq = REGISTRY[key]
+                rows.append((f"({label})", eq.symbol, printed,
+                             fmt(res[key].value, eq.dim, 4), reason))
+        blocks.append(Block("heading", "Where the seed's printed numbers differ", level=2))
+        blocks.append(Block("para", "Disagreements beyond rounding between the printed worked "
+                            "solution and the recomputation (full list with the text slips: "
+                            "docs/worked-solution-notes.md)."))
+        blocks.append(Block("table", rows=[("Eq.", "Quantity", "Printed", "Computed",
+                                            "Reason")] + rows))
+    return blocks
+
+
+_FIG_CAPTION = {
+    "trim": "Left: C_M of the complete aircraft vs α_B for several δe, the trim point marked "
+            "(seed Figure 2). Right: C_He vs α_H for the trim δe and δe = −5° (question 2(e)).",
+    "flaps": "Fuselage C_M,f vs α_B, flaps up and down (seed Figure 3).",
+    "neutral-point": "C_M − C_M0 vs C_L at the cg: the slope is minus the static margin.",
+    "oei": "Rudder and aileron deflections vs speed, the given point marked.",
+}
+
+
+def _conditions(res: Result) -> str:
+    from .report import conditions_text
+
+    return conditions_text(res)
+
+
+def _eq_block(eq: Equation, res: Result, ac: Aircraft) -> Block:
+    q = res[eq.key]
+    value = fmt(q.value, eq.dim, 4)
+    if q.origin == "given":
+        value += " (given)"
+    return Block("eq", eq=eq, value=value, subs=_substitutions(eq, res, ac))
+
+
+# ---------------------------------------------------------------------------------------------
+# Markdown
+
+
+def to_markdown(blocks: list[Block]) -> str:
+    out = []
+    for b in blocks:
+        if b.kind == "heading":
+            out.append("#" * b.level + " " + b.text + "\n")
+        elif b.kind == "para":
+            out.append(b.text + "\n")
+        elif b.kind == "eq":
+            e = b.eq
+            out.append(f"**({e.label})** {e.symbol} — {e.name}\n")
+            out.append(f"$$ {to_latex(e.formula)} $$\n")
+            if b.subs:
+                out.append("with " + ", ".join(b.subs) + "\n")
+            out.append(f"= **{b.value}**\n")
+        elif b.kind == "figure":
+            out.append(f"![{b.text}]({b.figure})\n\n*{b.text}*\n")
+        elif b.kind == "answers":
+            out += [f"- **{item}** {text}" for item, text in b.rows]
+            out.append("")
+        elif b.kind == "notes":
+            out.append(f"**{b.text}**\n")
+            out += [f"- {row[0]}" for row in b.rows]
+            out.append("")
+        elif b.kind == "table":
+            head, *rows = b.rows
+            out.append("| " + " | ".join(head) + " |")
+            out.append("|" + "---|" * len(head))
+            out += ["| " + " | ".join(r) + " |" for r in rows]
+            out.append("")
+    return "\n".join(out)
+
+
+# ---------------------------------------------------------------------------------------------
+# Typst
+
+
+def _esc(text: str) -> str:
+    """Escape Typst markup characters in plain text."""
+    for ch in "\\#$*_@<>[]`~=":
+        text = text.replace(ch, "\\" + ch)
+    return text
+
+
+TYPST_HEAD = """#set document(title: "{title}")
+#set page(paper: "a4", margin: (x: 2cm, y: 1.8cm), numbering: "1")
+#set text(font: "New Computer Modern", size: 10pt)
+#set par(justify: true)
+#show heading.where(level: 1): set text(size: 16pt)
+#show heading.where(level: 2): set block(above: 1.6em, below: 0.8em)
+#show math.equation.where(block: true): set block(spacing: 0.5em)
+"""
+
+
+def to_typst_source(blocks: list[Block]) -> str:
+    title = blocks[0].text.replace('"', "'") if blocks else "aerotrim"
+    out = [TYPST_HEAD.format(title=title)]
+    for b in blocks:
+        if b.kind == "heading":
+            out.append("=" * b.level + " " + _esc(b.text) + "\n")
+        elif b.kind == "para":
+            out.append(_esc(b.text) + "\n")
+        elif b.kind == "eq":
+            e = b.eq
+            out.append(f"#block(width: 100%, breakable: false, above: 1em)[*({_esc(e.label)})* "
+                       f"{_esc(e.symbol)} — {_esc(e.name)} #h(1fr) *{_esc(b.value)}*\n"
+                       f"$ {to_typst(e.formula)} $")
+            if b.subs:
+                out.append("#text(size: 8.5pt)[with " + _esc(", ".join(b.subs)) + "]")
+            out.append("]\n")
+        elif b.kind == "figure":
+            out.append(f'#figure(image("{b.figure}", width: 100%), '
+                       f"caption: [{_esc(b.text)}])\n")
+        elif b.kind == "answers":
+            out += [f"- *{_esc(item)}* {_esc(text)}" for item, text in b.rows]
+            out.append("")
+        elif b.kind == "notes":
+            out.append(f"*{_esc(b.text)}*\n")
+            out += [f"- {_esc(row[0])}" for row in b.rows]
+            out.append("")
+        elif b.kind == "table":
+            head, *rows = b.rows
+            cells = ", ".join(f"[*{_esc(h)}*]" for h in head)
+            for r in rows:
+                cells += ", " + ", ".join(f"[{_esc(c)}]" for c in r)
+            out.append(f"#table(columns: (auto, auto, auto, auto, 1fr), {cells})\n")
+    return "\n".join(out)
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def _figures(results: dict, ac: Aircraft, folder: Path, stem: str) -> dict[str, str]:
+    """Draw each question's figure into ``folder``; returns command -> file name."""
+    try:
+        from .plots import plot_result
+    except ImportError:  # pragma: no cover - matplotlib is in the plot and pdf extras
+        return {}
+    out = {}
+    for command, res in results.items():
+        if isinstance(res, Result):
+            name = f"{stem}-{command}.png"
+            plot_result(res, folder / name, aircraft=ac)
+            out[command] = name
+    return out
+
+
+def _need_matplotlib() -> None:
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        raise InputError([Problem("-o", "matplotlib is not installed",
+                                  "the plot extra, for the report's figures",
+                                  "pip install 'aerotrim[plot]' (or 'aerotrim[pdf]' for PDF)")]
+                         ) from None
+
+
+def write_report(ac: Aircraft, path: Path, hinge_form: str = "seed") -> list[Path]:
+    """Write the worked solution to ``path`` (.md or .pdf); returns the files written."""
+    path = Path(path)
+    check_output(path, "--output", ac.source, (".md", ".pdf"))
+    _need_matplotlib()
+    if path.suffix.lower() == ".pdf":
+        try:
+            import typst
+        except ImportError:
+            raise InputError([Problem("--output", str(path), "the typst package, for PDF",
+                                      "pip install 'aerotrim[pdf]', or write .md instead")]
+                             ) from None
+    results = run_all(ac, hinge_form)
+    if path.suffix.lower() == ".md":
+        figures = _figures(results, ac, path.parent if str(path.parent) else Path("."),
+                           path.stem)
+        write_text(path, to_markdown(build(ac, results, figures)))
+        folder = path.parent if str(path.parent) else Path(".")
+        return [path] + [folder / f for f in figures.values()]
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        figures = _figures(results, ac, folder, "fig")
+        src = folder / "report.typ"
+        src.write_text(to_typst_source(build(ac, results, figures)), encoding="utf-8")
+        pdf = typst.compile(str(src), format="pdf", root=str(folder), ignore_system_fonts=True)
+        with atomic_path(path) as out:
+            out.write_bytes(pdf)
+    return [path]
+

@@ -1,0 +1,112 @@
+"""The printable worked solution: Markdown and PDF, from the same results as the report."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+
+import pytest
+from typer.testing import CliRunner
+
+import aerotrim
+from aerotrim.cli import app
+from aerotrim.document import build, is_seed_aircraft, run_all, to_typst_source
+from aerotrim.equations import REGISTRY
+
+pytest.importorskip("matplotlib")
+runner = CliRunner()
+
+
+def labels_of(results):
+    return {q.eq for r in results.values() if not isinstance(r, str)
+            for q in r.quantities.values()}
+
+
+def test_markdown_has_every_label_formula_and_figure(tmp_path, twin):
+    out = tmp_path / "solution.md"
+    r = runner.invoke(app, ["report", "twin", "-o", str(out)])
+    assert r.exit_code == 0, r.output
+    text = out.read_text(encoding="utf-8")
+    for label in labels_of(run_all(twin)):
+        assert f"**({label})**" in text, label
+    assert text.count("$$") >= 2 * 80                       # LaTeX display math
+    assert "Where the seed's printed numbers differ" in text
+    for fig in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text):
+        assert (tmp_path / fig).read_bytes().startswith(b"\x89PNG")
+    for number in "12345":
+        assert f"## Question {number}" in text
+
+
+def test_substituted_numbers_are_the_recorded_ones(twin):
+    results = run_all(twin)
+    blocks = build(twin, results, {})
+    b = next(b for b in blocks if b.kind == "eq" and b.eq.key == "alpha_B")
+    assert b.value.startswith("4.613 deg")                 # (44): 4.6 deg
+    assert any(s.startswith("a11 = 5.554") for s in b.subs)  # (42a): 5.554
+
+
+def test_pdf_compiles_and_contains_every_label(tmp_path, twin):
+    pytest.importorskip("typst")
+    out = tmp_path / "solution.pdf"
+    r = runner.invoke(app, ["report", "twin", "-o", str(out)])
+    assert r.exit_code == 0, r.output
+    data = out.read_bytes()
+    assert data.startswith(b"%PDF") and len(data) > 50_000
+    labels = labels_of(run_all(twin))
+    source = to_typst_source(build(twin, run_all(twin), {}))
+    for label in labels:
+        assert f"*({label})*" in source
+    if shutil.which("pdftotext"):
+        text = subprocess.run(["pdftotext", str(out), "-"], capture_output=True, text=True,
+                              check=True).stdout
+        for label in labels:
+            assert f"({label})" in text, label
+        assert "Question 5" in text
+
+
+def test_every_formula_compiles_in_typst(tmp_path):
+    typst = pytest.importorskip("typst")
+    from aerotrim.mathfmt import to_typst
+    src = tmp_path / "f.typ"
+    src.write_text("\n\n".join(f"$ {to_typst(e.formula)} $" for e in REGISTRY.values()),
+                   encoding="utf-8")
+    assert typst.compile(str(src), format="pdf", ignore_system_fonts=True).startswith(b"%PDF")
+
+
+def test_latex_braces_balance():
+    from aerotrim.mathfmt import to_latex
+    for e in REGISTRY.values():
+        tex = to_latex(e.formula)
+        depth = 0
+        for ch in tex:
+            depth += {"{": 1, "}": -1}.get(ch, 0)
+            assert depth >= 0, (e.key, tex)
+        assert depth == 0, (e.key, tex)
+
+
+def test_latex_of_known_formulas():
+    from aerotrim.mathfmt import to_latex
+    assert to_latex("dε/dα = 2 C_Lα,W/(π AR_W e_W)") == (
+        r"d \varepsilon /d \alpha = 2 C_{\mathrm{L\alpha,W}} /(\pi \mathrm{AR}_{\mathrm{W}} "
+        r"e_{\mathrm{W}} )")
+    assert to_latex("q∞ = ρ V²/2") == r"q_{\mathrm{\infty}} = \rho V^{2} /2"
+
+
+def test_other_aircraft_report_has_no_seed_table(tmp_path):
+    from pathlib import Path
+    ac = aerotrim.load_aircraft(Path(__file__).parent / "data" / "jet.toml")
+    assert not is_seed_aircraft(ac)
+    results = run_all(ac)
+    assert isinstance(results["oei"], str) and "vtail" in results["oei"]
+    out = tmp_path / "jet.md"
+    from aerotrim.document import write_report
+    write_report(ac, out)
+    text = out.read_text(encoding="utf-8")
+    assert "Not computed for this aircraft" in text
+    assert "printed numbers differ" not in text
+
+
+def test_report_rejects_other_suffixes(tmp_path):
+    r = runner.invoke(app, ["report", "twin", "-o", str(tmp_path / "x.docx")])
+    assert r.exit_code == 2 and "--output" in r.stderr
