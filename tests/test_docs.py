@@ -59,3 +59,18 @@ def test_tutorial_example_runs():
     r = aerotrim.trim(ac)
     assert abs(r.delta_e) < 0.2 and abs(r.alpha_B) < 0.2
     assert neutral_point(ac).SM > 0
+
+
+def test_readme_excerpt_is_real_output():
+    import io
+
+    from aerotrim.report import render_plain
+
+    readme = (DOCS.parent / "README.md").read_text(encoding="utf-8")
+    block = readme.split("An excerpt of `aerotrim trim")[1].split("```")[1]
+    out = io.StringIO()
+    render_plain(aerotrim.trim(aerotrim.load_aircraft("twin"), speed=200 / 3.6), out, 80)
+    printed = out.getvalue().splitlines()
+    for line in block.strip("\n").splitlines():
+        if line != "...":
+            assert line in printed, line

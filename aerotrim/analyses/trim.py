@@ -204,8 +204,8 @@ def _answers(res: Result, hinge: bool) -> None:
     Q = res.quantities
     ang = u.ANGLE
     de = Q["delta_e"].value
-    a = [Answer("2(a)", f"α_B = {fmt(Q['alpha_B'].value, ang, 3)}; δe = {fmt(de, ang, 3)} "
-                f"(trailing edge {'up' if de < 0 else 'down'}), stick fixed.",
+    a = [Answer("2(a)", f"α_B = {fmt(Q['alpha_B'].value, ang, 3)}; δe = {fmt(de, ang, 3)}, "
+                f"trailing edge {'up' if de < 0 else 'down'}, stick fixed.",
                 ("alpha_B", "delta_e"))]
     if "eta_p" in Q:
         a.append(Answer("2(b)", f"η_p = {sig(Q['eta_p'].value, 3)} (thrust "
@@ -222,9 +222,9 @@ def _answers(res: Result, hinge: bool) -> None:
                            "(trailing edge down)." if C > 0 else
                            "negative, the air tends to rotate the elevator toward negative δe "
                            "(trailing edge up)."), ("C_He",)))
-        a.append(Answer("2(e)", "C_He = C_Hα,e α_H + C_Hδe,e δe: straight lines of slope "
-                        f"{sig(np.radians(1) * res_slope(res), 3)} 1/deg, one for the trim δe "
-                        "and one for δe = −5° (series hinge_vs_alpha_H; `--plot`).",
+        a.append(Answer("2(e)", "C_He = C_Hα,e α_H + C_Hδe,e δe vs α_H: two parallel straight "
+                        "lines of slope C_Hα,e, one for the trim δe and one for δe = −5°, "
+                        "C_Hδe,e·Δδe apart (series hinge_vs_alpha_H; drawn by --plot).",
                         ("C_He",)))
         HC = Q["H_eC"].value
         a.append(Answer("2(f)", f"H_e,C = {fmt(HC, u.MOMENT, 3)}: the pilot holds the elevator "
@@ -232,8 +232,3 @@ def _answers(res: Result, hinge: bool) -> None:
                         f"H_e,A = {fmt(Q['H_eA'].value, u.MOMENT, 3)}.", ("H_eC", "H_eA")))
     res.answers.extend(a)
 
-
-def res_slope(res: Result) -> float:
-    s = res.series["hinge_vs_alpha_H"]
-    line = next(iter(s["lines"].values()))
-    return float((line[-1] - line[0]) / (s["x"][-1] - s["x"][0]))
