@@ -173,3 +173,21 @@ def test_export_never_overwrites_the_input(tmp_path, twin_text):
     r = runner.invoke(app, ["export", str(p), "-o", str(p)])
     assert r.exit_code == 2 and "--output" in r.stderr
     assert p.read_text(encoding="utf-8") == twin_text
+
+
+def test_piped_output_is_plain_text():
+    r = runner.invoke(app, ["trim", "twin"])
+    assert "\x1b[" not in r.stdout
+
+
+def test_a_failed_write_leaves_no_partial_file(tmp_path):
+    from aerotrim.files import atomic_path
+
+    target = tmp_path / "out.png"
+    target.write_bytes(b"old")
+    with pytest.raises(RuntimeError):
+        with atomic_path(target) as tmp:
+            tmp.write_bytes(b"half")
+            raise RuntimeError("disk full")
+    assert target.read_bytes() == b"old"
+    assert [p.name for p in tmp_path.iterdir()] == ["out.png"]
