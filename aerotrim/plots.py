@@ -92,9 +92,9 @@ def _neutral(res: Result, plt):
 def _flaps(res: Result, plt):
     fig, ax = plt.subplots(figsize=(6.5, 4.6))
     _lines(ax, res.series["fuselage_cm"], lambda n: n)
-    ax.plot([np.degrees(res.quantities["alpha0_flap"].value)], [res.CM0_f_flap], marker="*",
-            markersize=12, color="k", linestyle="none",
-            label=f"C_M0,f,flap = {res.CM0_f_flap:.4f}")
+    # (26) takes C_M0,f at α_B = 0, so both zero-lift moments are read there
+    ax.plot([0.0], [res.CM0_f_flap], marker="*", markersize=12, color="k", linestyle="none",
+            label=f"C_M0,f,flap = {res.CM0_f_flap:.4f} (54)")
     ax.legend(fontsize=8)
     return fig
 

@@ -18,12 +18,12 @@ CM_AC_NOTE = (
     "section c_mac becomes more negative (nose down); the integral, weighted by c², changes "
     "with the flapped part of the span: C_Mac,W grows more negative with flap deflection.")
 CM0_F_NOTE = (
-    "Q3(b): C_M0,f is the moment of the fuselage (in the presence of the wing) at the attitude "
-    "where the wing gives no lift. Flaps down make α0L,W more negative, so the wing's zero lift "
-    "comes at a lower α_B; read on the fuselage line at that attitude the moment is more "
-    "nose-down: C_M0,f,flap = C_M0,f + C_Mα,f (α0L,W,flap − α0L,W). The flapped wing also "
-    "strengthens the upwash ahead of it, so the real fuselage slope grows (C_Mα,f,flap > C_Mα,f, "
-    "more destabilising), the dashed line of the seed's Figure 3.")
+    "Q3(b): C_M0,f is the fuselage's moment when the wing carries no lift, set by how far the "
+    "fuselage is then pitched against the flow: C_M0,f ∝ ∫ w_f² (α0L,W + i_cl) dx (Perkins & "
+    "Hage). Flaps make α0L,W more negative, so at the wing's zero lift the fuselage is more "
+    "nose-down and C_M0,f,flap = C_M0,f + C_Mα,f (α0L,W,flap − α0L,W) is more negative. The "
+    "flapped wing also turns the flow more strongly around the fuselage, so the real slope "
+    "grows (C_Mα,f,flap > C_Mα,f, more destabilising), the dashed line of the seed's Figure 3.")
 
 
 def flaps(aircraft: Aircraft, *, delta_alpha0=None):
@@ -79,7 +79,8 @@ def flaps(aircraft: Aircraft, *, delta_alpha0=None):
                    f" with Δα0L = {fmt(dalpha0, u.ANGLE, 3, False)} over S_flap/S = "
                    f"{sig(S_flap / S, 3)}).", ("alpha0_flap",)),
             Answer("3(b)", f"C_M0,f,flap = {sig(CM0ff, 3)} (flaps up {sig(fus.cm0, 3)}): the "
-                   "fuselage moment at the wing's new zero-lift attitude; more nose-down.",
+                   "fuselage moment when the flapped wing carries no lift; more nose-down, "
+                   "because the fuselage then meets the flow more nose-down.",
                    ("CM0_f_flap",)),
             Answer("3(c)", "C_Mac,W changes because the flaps change the camber, hence c_mac, of "
                    "the sections they span (see the notes).", ()),
