@@ -110,17 +110,20 @@ def number_option(text: Optional[str], option: str, lo: float, hi: float):
     return value
 
 
-AircraftArg = Annotated[str, typer.Argument(
+AircraftArg = Annotated[str, typer.Argument(metavar="AIRCRAFT",
     help="Aircraft TOML file, or the name of a bundled aircraft (see `aerotrim aircraft`).",
     show_default=False)]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of the "
                                        "report.")]
 PlotOpt = Annotated[Optional[Path], typer.Option(
-    "--plot", help="Write the figures to FILE (.png, .svg or .pdf); see docs/plots.md.",
+    "--plot", metavar="FILE", help="Write the figures to FILE (.png, .svg or .pdf); see docs/plots.md.",
     show_default=False)]
-CgOpt = Annotated[Optional[str], typer.Option("--cg", help="Centre of gravity, fraction of the "
+CgOpt = Annotated[Optional[str], typer.Option("--cg", metavar="X", help="Centre of gravity, fraction of the "
                                               "MAC (overrides aircraft.cg).", show_default=False)]
-AltOpt = Annotated[Optional[str], typer.Option("--altitude", help="ISA pressure altitude, m "
+SpeedOpt = Annotated[Optional[str], typer.Option(
+    "--speed", metavar="SPEED", help="Flight speed, km/h unless a unit is given ('108 kt', '55 m/s'); the file's "
+    "speed when absent.", show_default=False)]
+AltOpt = Annotated[Optional[str], typer.Option("--altitude", metavar="ALTITUDE", help="ISA pressure altitude, m "
                                                "unless a unit is given ('5000 ft').",
                                                show_default=False)]
 
@@ -180,13 +183,10 @@ def _emit(res, as_json: bool, plot: Optional[Path], aircraft=None) -> None:
 
 @app.command()
 @handled
-def trim(aircraft: AircraftArg,
-         speed: Annotated[Optional[str], typer.Option(help="Flight speed, km/h unless a unit is "
-                                                      "given ('108 kt', '55 m/s').",
-                                                      show_default=False)] = None,
-         power: Annotated[Optional[str], typer.Option(help="Shaft power per engine, kW unless a "
+def trim(aircraft: AircraftArg, speed: SpeedOpt = None,
+         power: Annotated[Optional[str], typer.Option(metavar="POWER", help="Shaft power per engine, kW unless a "
                                                       "unit is given.", show_default=False)] = None,
-         rpm: Annotated[Optional[str], typer.Option(help="Propeller speed, rpm.",
+         rpm: Annotated[Optional[str], typer.Option(metavar="RPM", help="Propeller speed, rpm.",
                                                     show_default=False)] = None,
          cg: CgOpt = None, altitude: AltOpt = None,
          hinge_form: Annotated[HingeForm, typer.Option(
@@ -222,7 +222,7 @@ def neutral_point(aircraft: AircraftArg, cg: CgOpt = None, json: JsonOpt = False
 @handled
 def flaps(aircraft: AircraftArg,
           delta_alpha0: Annotated[Optional[str], typer.Option(
-              "--delta-alpha0", help="Mean change of the zero-lift angle of the flapped "
+              "--delta-alpha0", metavar="ANGLE", help="Mean change of the zero-lift angle of the flapped "
               "sections, deg unless a unit is given.", show_default=False)] = None,
           json: JsonOpt = False, plot: PlotOpt = None) -> None:
     """Zero-lift angle and fuselage moment with flaps down (question 3)."""
@@ -239,13 +239,11 @@ def flaps(aircraft: AircraftArg,
 
 @app.command()
 @handled
-def oei(aircraft: AircraftArg,
-        speed: Annotated[Optional[str], typer.Option(help="Flight speed, km/h unless a unit is "
-                                                     "given.", show_default=False)] = None,
-        eta_p: Annotated[Optional[str], typer.Option("--eta-p", help="Propulsive efficiency of "
+def oei(aircraft: AircraftArg, speed: SpeedOpt = None,
+        eta_p: Annotated[Optional[str], typer.Option("--eta-p", metavar="ETA", help="Propulsive efficiency of "
                                                      "the live engine.",
                                                      show_default=False)] = None,
-        beta: Annotated[Optional[str], typer.Option(help="Sideslip angle, deg unless a unit is "
+        beta: Annotated[Optional[str], typer.Option(metavar="ANGLE", help="Sideslip angle, deg unless a unit is "
                                                     "given.", show_default=False)] = None,
         dead: Annotated[Optional[Dead], typer.Option(help="Inoperative engine.",
                                                      show_default=False)] = None,
@@ -269,7 +267,7 @@ def oei(aircraft: AircraftArg,
 @app.command("aircraft")
 @handled
 def aircraft_cmd(show: Annotated[Optional[str], typer.Option(
-        "--show", help="Print the file of this bundled aircraft.", show_default=False)] = None
+        "--show", metavar="NAME", help="Print the file of this bundled aircraft.", show_default=False)] = None
                  ) -> None:
     """List the bundled aircraft (or print one with --show)."""
     from .loader import bundled_aircraft, load_aircraft, resolve
@@ -284,7 +282,7 @@ def aircraft_cmd(show: Annotated[Optional[str], typer.Option(
 @app.command()
 @handled
 def report(aircraft: AircraftArg,
-           output: Annotated[Path, typer.Option("--output", "-o", help="File to write: .md "
+           output: Annotated[Path, typer.Option("--output", "-o", metavar="FILE", help="File to write: .md "
                                                 "(LaTeX math, figures as PNG beside it) or .pdf "
                                                 "(needs the pdf extra).", show_default=False)],
            hinge_form: Annotated[HingeForm, typer.Option(
@@ -301,7 +299,7 @@ def report(aircraft: AircraftArg,
 @app.command()
 @handled
 def export(aircraft: AircraftArg,
-           output: Annotated[str, typer.Option("--output", "-o", help="TOML file to write, or "
+           output: Annotated[str, typer.Option("--output", "-o", metavar="FILE", help="TOML file to write, or "
                                                "- for stdout.")] = "-") -> None:
     """Write the validated aircraft as TOML in SI, every default explicit."""
     from .export import to_toml
@@ -323,10 +321,10 @@ def export(aircraft: AircraftArg,
 
 @app.command()
 @handled
-def explain(term: Annotated[str, typer.Argument(help="An equation label (44, 42a, A12), a "
+def explain(term: Annotated[str, typer.Argument(metavar="LABEL", help="An equation label (44, 42a, A12), a "
                                                 "quantity key (alpha_B) or a symbol (x_N).")],
             aircraft: Annotated[Optional[str], typer.Option(
-                "--aircraft", help="Also show the numbers for this aircraft.",
+                "--aircraft", metavar="AIRCRAFT", help="Also show the numbers for this aircraft.",
                 show_default=False)] = None) -> None:
     """Explain an equation: formula, dependencies, units, source, command."""
     from .explain import explain as run

@@ -165,7 +165,14 @@ def _check_power_thrust(r, ac, T, power):
                f"propulsion.max_power = {sig(p.max_power / 1e3, 4)} kW.")
 
 
+LINEAR_ALPHA = np.radians(15.0)  # beyond it the linear lift and moment model is not credible
+
+
 def _limits(r, ac, CL_WB, alpha_B, delta_e):
+    if np.any(np.abs(alpha_B) > LINEAR_ALPHA):
+        r.warn(f"|α_B| = {fmt(float(np.max(np.abs(alpha_B))), u.ANGLE, 3, False)} exceeds 15 deg: "
+               "outside the linear aerodynamics the trim equations assume (check the speed; "
+               "give aircraft.cl_max for a stall check).")
     stop = ac.htail.elevator_max_deflection
     if stop is not None and np.any(np.abs(delta_e) > stop):
         r.warn(f"Trim elevator δe = {fmt(float(np.max(np.abs(delta_e))), u.ANGLE, 3, False)} "
