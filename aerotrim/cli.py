@@ -85,10 +85,11 @@ def quantity_option(text: Optional[str], option: str, dim: u.Dim, default_unit: 
                               f"{u.dim_name(dim)}")
         value = number * unit.factor
     except u.UnitError as exc:
+        example = u.DIM_EXAMPLES.get(dim, "").split(" (")[0].strip('"')
         raise InputError([Problem(option, f"{text!r} ({exc})",
-                                  f"a {u.dim_name(dim)}, e.g. {option} 200 (in {default_unit})"
-                                  f" or {option} '{u.DIM_EXAMPLES.get(dim, '').split(' (')[0].strip(chr(34))}'",
-                                  f"give a number, optionally with a unit")]) from None
+                                  f"a {u.dim_name(dim)}: a number in {default_unit}, or a "
+                                  f"number with its unit",
+                                  f"e.g. {option} '{example}'")]) from None
     if not math.isfinite(value):
         raise InputError([Problem(option, repr(text), "a finite number", "give a real value")])
     if positive and value <= 0:

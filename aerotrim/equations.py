@@ -223,7 +223,7 @@ _E: list[Equation] = [
     Equation("S_flap", "A8", "S_flap", "flapped area used in (53)", u.AREA,
              "S_flap (given), else S_flap,planform", ("wing.flap.area", "S_flap_planform"), None,
              "question 3 gives S_flap = 5.71 m²", commands=(FLAPS,)),
-    Equation("S_flap_diff", "A9", "ΔS_flap/S_flap", "given flapped area against the planform "
+    Equation("S_flap_diff", "A9", "ΔS_flap/S_flap,planform", "given flapped area against the planform "
              "integral", D, "(S_flap − S_flap,planform)/S_flap,planform",
              ("S_flap", "S_flap_planform"), None, "consistency check", commands=(FLAPS,)),
     Equation("alpha0_flap", "53", "α0L,W,flap", "wing zero-lift angle with flaps down", ANG,

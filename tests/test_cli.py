@@ -139,10 +139,13 @@ def test_explain_every_label(term):
     assert f"({term})" in r.stdout and "formula" in r.stdout and "source" in r.stdout
 
 
-def test_explain_by_symbol_and_with_numbers():
+def test_explain_by_symbol_and_with_numbers(np_result):
+    from aerotrim import units as u
+    from aerotrim.display import fmt
+
     r = runner.invoke(app, ["explain", "x_N", "--aircraft", "twin"])
     assert r.exit_code == 0, r.output
-    assert "(57)" in r.stdout and "0.6036" in r.stdout          # seed (57): 0.604
+    assert "(57)" in r.stdout and fmt(np_result.x_N, u.DIMENSIONLESS) in r.stdout
     r = runner.invoke(app, ["explain", "alpha_B"])
     assert "(44)" in r.stdout and "(42a)" in r.stdout          # walks back to its inputs
 

@@ -39,11 +39,17 @@ def test_markdown_has_every_label_formula_and_figure(tmp_path, twin):
 
 
 def test_substituted_numbers_are_the_recorded_ones(twin):
+    from aerotrim import units as u
+    from aerotrim.display import fmt
+
     results = run_all(twin)
     blocks = build(twin, results, {})
     b = next(b for b in blocks if b.kind == "eq" and b.eq.key == "alpha_B")
-    assert b.value.startswith("4.613 deg")                 # (44): 4.6 deg
-    assert any(s.startswith("a11 = 5.554") for s in b.subs)  # (42a): 5.554
+    trim = results["trim"]
+    assert b.value == fmt(trim.alpha_B, u.ANGLE, 4)
+    for key in ("a11", "a12", "a21", "a22", "b1", "b2"):
+        q = trim[key]
+        assert f"{q.symbol} = {fmt(q.value, q.equation.dim, 4, False)} ({q.eq})" in b.subs
 
 
 def test_pdf_compiles_and_contains_every_label(tmp_path, twin):

@@ -80,7 +80,7 @@ def wing_chord_and_slope(r: Recorder, ac: Aircraft, S):
 
 def longitudinal(r: Recorder, ac: Aircraft, xcg, S, cbar, AR, CLa_W) -> None:
     """Record (12), (14)-(24), (26) and the N_p slope (34) into the result."""
-    w, fus, h, p = ac.wing, ac.fuselage, ac.htail, ac.propulsion
+    w, fus, h = ac.wing, ac.fuselage, ac.htail
     CL0_W = r.calc("CL0_W", f.wing_cl0, CLa_W, w.incidence, w.zero_lift_angle)
     r.group("Wing–body")
     xac_WB = r.calc("xac_WB", f.wing_body_ac, w.ac, fus.cm_alpha, CLa_W)

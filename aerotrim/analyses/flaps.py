@@ -75,8 +75,9 @@ def flaps(aircraft: Aircraft, *, delta_alpha0=None):
         xlabel="α_B", ylabel="C_M,f", x_unit="deg")
     if np.ndim(a0f) == 0:
         res.answers += [
-            Answer("3(a)", f"α0L,W,flap = {fmt(a0f, u.ANGLE, 3)} (from {fmt(w.zero_lift_angle, u.ANGLE, 3, False)}"
-                   f" with Δα0L = {fmt(dalpha0, u.ANGLE, 3, False)} over S_flap/S = "
+            Answer("3(a)", f"α0L,W,flap = {fmt(a0f, u.ANGLE, 3)} (from "
+                   f"{fmt(w.zero_lift_angle, u.ANGLE, 3, False)} with Δα0L = "
+                   f"{fmt(dalpha0, u.ANGLE, 3, False)} over S_flap/S = "
                    f"{sig(S_flap / S, 3)}).", ("alpha0_flap",)),
             Answer("3(b)", f"C_M0,f,flap = {sig(CM0ff, 3)} (flaps up {sig(fus.cm0, 3)}): the "
                    "fuselage moment when the flapped wing carries no lift; more nose-down, "

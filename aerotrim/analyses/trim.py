@@ -219,9 +219,10 @@ def _answers(res: Result, hinge: bool) -> None:
                         f"{fmt(Q['T'].value, u.FORCE, 4)} shared by the engines).",
                         ("eta_p", "T")))
     LH = Q["L_H"].value
+    sense = "negative: the tail pushes down" if LH < 0 else "positive: the tail lifts"
     a.append(Answer("2(c)", f"L_H = {fmt(LH, u.FORCE, 3)}, {pct(abs(Q['L_H_ratio'].value))} of "
-                    f"the weight; {'negative: the tail pushes down' if LH < 0 else 'positive: the tail lifts'}"
-                    f" (α_H = {fmt(Q['alpha_H'].value, ang, 3, False)}).", ("L_H", "L_H_ratio")))
+                    f"the weight; {sense} (α_H = {fmt(Q['alpha_H'].value, ang, 3, False)}).",
+                    ("L_H", "L_H_ratio")))
     if hinge:
         C = Q["C_He"].value
         a.append(Answer("2(d)", f"C_He = {sig(C, 3)}: "
@@ -234,8 +235,10 @@ def _answers(res: Result, hinge: bool) -> None:
                         "C_Hδe,e·Δδe apart (series hinge_vs_alpha_H; drawn by --plot).",
                         ("C_He",)))
         HC = Q["H_eC"].value
+        hold = ("negative δe (trailing edge up, a pull)" if HC < 0 else
+                "positive δe (trailing edge down, a push)")
         a.append(Answer("2(f)", f"H_e,C = {fmt(HC, u.MOMENT, 3)}: the pilot holds the elevator "
-                        f"toward {'negative δe (trailing edge up, a pull)' if HC < 0 else 'positive δe (trailing edge down, a push)'}; "
-                        f"H_e,A = {fmt(Q['H_eA'].value, u.MOMENT, 3)}.", ("H_eC", "H_eA")))
+                        f"toward {hold}; H_e,A = {fmt(Q['H_eA'].value, u.MOMENT, 3)}.",
+                        ("H_eC", "H_eA")))
     res.answers.extend(a)
 
