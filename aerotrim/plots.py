@@ -80,12 +80,7 @@ def _trim(res: Result, plt):
 def _neutral(res: Result, plt):
     fig, ax = plt.subplots(figsize=(6.5, 4.6))
     s = res.series["cm_vs_cl"]
-    margins = {"stick fixed, no N_p": res.x_N - res.conditions["cg"],
-               "stick fixed, with N_p": res.SM}
-    if "SM_free" in res:
-        margins["stick free, no N_p"] = res.x_Nfree - res.conditions["cg"]
-        margins["stick free, with N_p"] = res.SM_free
-    _lines(ax, s, lambda n: f"{n}: SM = {100 * margins[n]:.1f}% MAC")
+    _lines(ax, s, lambda n: f"{n}: SM = {100 * res[s['margins'][n]].value:.1f}% MAC")
     return fig
 
 

@@ -34,7 +34,8 @@ COND_LABELS = {
 }
 
 #: quantities that are fractions: shown with their percentage beside
-PERCENT = ("L_H_ratio", "SM", "SM_free", "x_N_error", "x_Nfree_error", "S_flap_diff", "dx_N_Np")
+PERCENT = ("L_H_ratio", "SM", "SM_free", "SM_no_Np", "SM_free_no_Np", "x_N_error",
+           "x_Nfree_error", "S_flap_diff", "dx_N_Np", "dx_N_Np_exact")
 GAP = "  "
 
 

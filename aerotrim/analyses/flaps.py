@@ -77,8 +77,8 @@ def flaps(aircraft: Aircraft, *, delta_alpha0=None):
         res.answers += [
             Answer("3(a)", f"α0L,W,flap = {fmt(a0f, u.ANGLE, 3)} (from "
                    f"{fmt(w.zero_lift_angle, u.ANGLE, 3, False)} with Δα0L = "
-                   f"{fmt(dalpha0, u.ANGLE, 3, False)} over S_flap/S = "
-                   f"{sig(S_flap / S, 3)}).", ("alpha0_flap",)),
+                   f"{fmt(dalpha0, u.ANGLE, 3, False)} over S_flap = "
+                   f"{fmt(S_flap, u.AREA, 3)}).", ("alpha0_flap", "S_flap")),
             Answer("3(b)", f"C_M0,f,flap = {sig(CM0ff, 3)} (flaps up {sig(fus.cm0, 3)}): the "
                    "fuselage moment when the flapped wing carries no lift; more nose-down, "
                    "because the fuselage then meets the flow more nose-down.",

@@ -57,10 +57,15 @@ def neutral_point(aircraft: Aircraft, *, cg=None) -> Result:
     if dCM_Np != 0.0 or "S_p" in Q:
         r.put("dx_N_Np", f.normal_force_np_shift(dCM_Np, CLa_W))
     x_NNp = r.put("x_N_Np", f.neutral_point(xcg, CMa + dCM_Np, CLa))
+    if "dx_N_Np" in Q:
+        r.put("dx_N_Np_exact", x_NNp - x_N)
     if free:
         x_NfNp = r.put("x_Nfree_Np", f.neutral_point(xcg, CMa_f + dCM_Np, CLa_f))
 
     r.group("Static margins")
+    r.put("SM_no_Np", x_N - xcg)
+    if free:
+        r.put("SM_free_no_Np", x_Nf - xcg)
     SM = r.put("SM", x_NNp - xcg)
     r.put("cg_travel", SM * cbar)
     if free:
@@ -88,12 +93,11 @@ def verdict(sm: float) -> str:
 def _series(res: Result, Q, free: bool) -> None:
     """C_M vs C_L at the cg: slope dC_M/dC_L = −(static margin)."""
     CL = np.linspace(0.0, 1.2, 13)
-    lines = {"stick fixed, no N_p": -(Q["x_N"].value - res.conditions["cg"]) * CL,
-             "stick fixed, with N_p": -Q["SM"].value * CL}
+    keys = {"stick fixed, no N_p": "SM_no_Np", "stick fixed, with N_p": "SM"}
     if free:
-        lines["stick free, no N_p"] = -(Q["x_Nfree"].value - res.conditions["cg"]) * CL
-        lines["stick free, with N_p"] = -Q["SM_free"].value * CL
-    res.series["cm_vs_cl"] = dict(x=CL, x_key="CL", lines=lines, line_param="case",
+        keys.update({"stick free, no N_p": "SM_free_no_Np", "stick free, with N_p": "SM_free"})
+    lines = {name: -Q[key].value * CL for name, key in keys.items()}
+    res.series["cm_vs_cl"] = dict(x=CL, x_key="CL", lines=lines, line_param="case", margins=keys,
                                   title="Pitching-moment slope at the cg (C_M − C_M0 vs C_L)",
                                   xlabel="C_L", ylabel="C_M − C_M0", x_unit="")
 
@@ -110,7 +114,7 @@ def _answers(res: Result, free: bool) -> None:
         d = Q["dx_N_Np"].value
         a.append(Answer("4", f"N_p shift (65): Δx̂_N = {sig(d, 3)} ({pct(abs(d), 2)} of the MAC "
                         f"{'forward' if d < 0 else 'aft'}); exact shift with C_Lα: "
-                        f"{sig(Q['x_N_Np'].value - Q['x_N'].value, 3)}.", ("dx_N_Np",)))
+                        f"{sig(Q['dx_N_Np_exact'].value, 3)}.", ("dx_N_Np", "dx_N_Np_exact")))
     sm = Q["SM"].value
     a.append(Answer("4", f"At x̂_cg = {sig(cg, 3)}: static margin stick fixed {pct(sm)} "
                     f"({verdict(sm)}); the cg may move {fmt(Q['cg_travel'].value, u.LENGTH, 3)}"
