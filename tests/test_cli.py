@@ -194,3 +194,12 @@ def test_a_failed_write_leaves_no_partial_file(tmp_path):
             raise RuntimeError("disk full")
     assert target.read_bytes() == b"old"
     assert [p.name for p in tmp_path.iterdir()] == ["out.png"]
+
+
+@pytest.mark.parametrize("name", ["twin", "jet-trainer"])
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_bundled_aircraft_runs_every_command(name, command):
+    r = runner.invoke(app, [command, name, "--json"])
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert doc["quantities"] and doc["answers"]
