@@ -46,14 +46,12 @@ def equations_md() -> str:
 
 
 def _range(meta: dict) -> str:
-    dim = meta["dim"]
-    conv = {u.ANGLE: (180 / 3.141592653589793, " deg"),
-            u.PER_ANGLE: (3.141592653589793 / 180, " 1/deg")}
-    factor, unit = conv.get(dim, (1.0, f" {u.SI_UNIT.get(dim, '')}" if u.SI_UNIT.get(dim) else ""))
+    unit = u.message_unit(meta["dim"])
     parts = []
     for key, sym in (("gt", ">"), ("ge", "≥"), ("lt", "<"), ("le", "≤")):
         if meta[key] is not None:
-            parts.append(f"{sym} {meta[key] * factor:.4g}{unit}")
+            value = u.from_si(meta[key], unit) if unit else meta[key]
+            parts.append(f"{sym} {value:.4g}" + (f" {unit}" if unit else ""))
     if meta["choices"]:
         parts.append(" / ".join(f"`{c}`" for c in meta["choices"]))
     return ", ".join(parts) or "—"
@@ -67,11 +65,8 @@ def _default(meta: dict) -> str:
         return "optional"
     if isinstance(d, str):
         return f'`"{d}"`'
-    if meta["dim"] == u.ANGLE:
-        return f"{d * 180 / 3.141592653589793:g} deg"
-    if meta["dim"] == u.ACCELERATION:
-        return f"{d:g} m/s^2"
-    return f"{d:g}"
+    unit = u.message_unit(meta["dim"])
+    return f"{u.from_si(d, unit):g} {unit}" if unit else f"{d:g}"
 
 
 def _dimension(meta: dict) -> str:

@@ -127,19 +127,15 @@ def is_seed_aircraft(ac: Aircraft) -> bool:
 
 def run_all(ac: Aircraft, hinge_form: str = "seed") -> dict[str, Result | str]:
     """Each question's result, or the reason it cannot be computed for this aircraft."""
-    from .analyses.flaps import flaps
-    from .analyses.neutral import neutral_point
-    from .analyses.oei import oei
-    from .analyses.trim import trim
+    from .analyses import ANALYSES, run
 
-    runs = {"trim": lambda: trim(ac, hinge_form=hinge_form), "flaps": lambda: flaps(ac),
-            "neutral-point": lambda: neutral_point(ac), "oei": lambda: oei(ac)}
     out: dict[str, Result | str] = {}
-    for name, fn in runs.items():
+    for command in ANALYSES:
         try:
-            out[name] = fn()
+            out[command] = run(command, ac, **({"hinge_form": hinge_form}
+                                               if command == "trim" else {}))
         except AerotrimError as exc:
-            out[name] = str(exc)
+            out[command] = str(exc)
     return out
 
 

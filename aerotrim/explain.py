@@ -18,15 +18,6 @@ def _near(term: str) -> list[str]:
     return difflib.get_close_matches(term, names, n=5, cutoff=0.5)
 
 
-def run_command(command: str, ac: Aircraft):
-    from .analyses.flaps import flaps
-    from .analyses.neutral import neutral_point
-    from .analyses.oei import oei
-    from .analyses.trim import trim
-
-    return {"trim": trim, "neutral-point": neutral_point, "flaps": flaps, "oei": oei}[command](ac)
-
-
 def _columns(rows: list[list[str]]) -> list[str]:
     widths = [max(cell_len(r[i]) for r in rows) for i in range(len(rows[0]))]
     out = []
@@ -56,7 +47,9 @@ def explain(term: str, aircraft: Aircraft | None = None) -> str:
 def _one(eq: Equation, aircraft: Aircraft | None) -> str:
     from .analyses.common import get
 
-    res = run_command(eq.commands[0], aircraft) if aircraft is not None else None
+    from .analyses import run
+
+    res = run(eq.commands[0], aircraft) if aircraft is not None else None
     lines = [f"({eq.label}) {eq.symbol} — {eq.name}",
              f"  formula   {eq.formula}",
              f"  unit      {eq.unit or 'dimensionless'} (SI; key {eq.key})",

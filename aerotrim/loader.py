@@ -320,13 +320,10 @@ def _unit_fix(raw: Any, meta: dict, path: str) -> str:
 
 
 def _range_violation(v: float, meta: dict) -> str:
-    dim = meta["dim"]
-    factor = 180.0 / math.pi if dim == u.ANGLE else (math.pi / 180.0 if dim == u.PER_ANGLE else 1)
-    unit = " deg" if dim == u.ANGLE else (" 1/deg" if dim == u.PER_ANGLE else
-                                          (" " + u.SI_UNIT.get(dim, "") if u.SI_UNIT.get(dim) else ""))
+    unit = u.message_unit(meta["dim"])
 
     def show(x):
-        return f"{x * factor:g}{unit}"
+        return f"{u.from_si(x, unit) if unit else x:g}" + (f" {unit}" if unit else "")
 
     if meta["gt"] is not None and not v > meta["gt"]:
         return f"a value greater than {show(meta['gt'])}"

@@ -248,3 +248,8 @@ SI_UNIT: dict[Dim, str] = {
     ANGULAR_SPEED: "rpm",
     TEMPERATURE: "K",
 }
+
+
+def message_unit(dim: Dim) -> str:
+    """The unit a message or a document shows a value of ``dim`` in (deg for angles)."""
+    return {ANGLE: "deg", PER_ANGLE: "1/deg", ANGULAR_SPEED: "rpm"}.get(dim, SI_UNIT.get(dim, ""))

@@ -10,10 +10,6 @@ from ..errors import InputError, Problem
 from ..model import Aircraft
 from ..result import Recorder, Result
 
-__all__ = ["get", "require", "new_result", "atmosphere", "wing_geometry", "longitudinal",
-           "check_positive"]
-
-
 def get(ac: Aircraft, path: str):
     obj = ac
     for part in path.split("."):

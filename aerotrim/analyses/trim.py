@@ -10,7 +10,7 @@ import numpy as np
 from .. import formulas as f
 from .. import units as u
 from ..display import fmt, pct, sig
-from ..errors import AnalysisError
+from ..errors import AnalysisError, InputError, Problem
 from ..model import Aircraft
 from ..result import Answer, Result
 from .common import (atmosphere, check_positive, gravity, longitudinal, new_result,
@@ -30,7 +30,6 @@ def trim(aircraft: Aircraft, speed=None, *, power=None, rpm=None, cg=None, altit
     """
     ac = aircraft
     if hinge_form not in HINGE_FORMS:
-        from ..errors import InputError, Problem
         raise InputError([Problem("hinge_form", repr(hinge_form), "seed or textbook",
                                   "use --hinge-form seed (the default) or textbook")])
     cr = ac.cruise
