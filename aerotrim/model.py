@@ -284,22 +284,5 @@ class Aircraft:
     #: where the file came from (not a TOML key)
     source: str = field(default="")
 
-    def replace(self, **changes) -> "Aircraft":
-        return dataclasses.replace(self, **changes)
-
-    def with_value(self, path: str, value) -> "Aircraft":
-        """A copy with one value changed, e.g. ``with_value("aircraft.cg", 0.3)``."""
-        head, _, rest = path.partition(".")
-        if not rest:
-            return dataclasses.replace(self, **{head: value})
-        return dataclasses.replace(self, **{head: _replace_in(getattr(self, head), rest, value)})
-
-
-def _replace_in(obj, path: str, value):
-    head, _, rest = path.partition(".")
-    if not rest:
-        return dataclasses.replace(obj, **{head: value})
-    return dataclasses.replace(obj, **{head: _replace_in(getattr(obj, head), rest, value)})
-
 
 TOP_LEVEL_NON_SPEC = ("overrides", "source")
