@@ -11,7 +11,6 @@ fractions of the MAC measured aft from its leading edge (``x̂ = X / c̄``).
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
