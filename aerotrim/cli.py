@@ -15,6 +15,7 @@ from enum import Enum
 from pathlib import Path
 from typing import Annotated, Optional
 
+import numpy as np
 import typer
 
 from . import __version__
@@ -132,6 +133,12 @@ AltOpt = Annotated[Optional[str], typer.Option("--altitude", metavar="ALTITUDE",
 class HingeForm(str, Enum):
     seed = "seed"
     textbook = "textbook"
+
+
+class SweepCommand(str, Enum):
+    trim = "trim"
+    oei = "oei"
+    neutral_point = "neutral-point"
 
 
 class Dead(str, Enum):
@@ -278,6 +285,75 @@ def aircraft_cmd(show: Annotated[Optional[str], typer.Option(
         return
     for path in bundled_aircraft():
         print(f"{path.stem:<16} {load_aircraft(path).name}")
+
+
+@app.command()
+@handled
+def sweep(command: Annotated[SweepCommand, typer.Argument(metavar="COMMAND", help="trim, oei "
+                                                          "or neutral-point.")],
+          aircraft: AircraftArg,
+          speed: Annotated[Optional[str], typer.Option(
+              "--speed", metavar="RANGE", help="Speeds: start:stop:step (stop included), a "
+              "list 150,200,250 or one value; km/h unless a unit follows ('80:160:20 kt').",
+              show_default=False)] = None,
+          cg: Annotated[Optional[str], typer.Option(
+              "--cg", metavar="RANGE", help="Centres of gravity, fraction of the MAC, as for "
+              "--speed.", show_default=False)] = None,
+          quantity: Annotated[Optional[list[str]], typer.Option(
+              "--quantity", "-q", metavar="KEY", help="Quantity to show, by registry key "
+              "(repeat, or separate with commas); a default set per command.",
+              show_default=False)] = None,
+          json: JsonOpt = False,
+          csv: Annotated[Optional[Path], typer.Option(
+              "--csv", metavar="FILE", help="Also write the table as CSV.",
+              show_default=False)] = None) -> None:
+    """Trade study: one analysis over ranges of speed and cg, a row per point."""
+    from . import sweep as sw
+
+    name = command.value
+    axes = []
+    for var, text in (("speed", speed), ("cg", cg)):
+        if text is None:
+            continue
+        if var not in sw.VARIABLES[name]:
+            raise InputError([Problem(f"--{var}", text, "a range of "
+                                      + " or ".join(f"--{v}" for v in sw.VARIABLES[name])
+                                      + f" for {name}", f"remove --{var}")])
+        if var == "speed":
+            values, unit = sw.parse_range(text, "--speed", u.SPEED, "km/h")
+            if np.any(values <= 0):
+                raise InputError([Problem("--speed", text, "positive speeds",
+                                          "start the range above zero")])
+            axes.append(sw.Axis("speed", "--speed", values, unit))
+        else:
+            values, _ = sw.parse_range(text, "--cg", u.DIMENSIONLESS, "1")
+            if np.any((values < -1) | (values > 2)):
+                raise InputError([Problem("--cg", text, "fractions of the MAC from -1 to 2",
+                                          "give the cg range as fractions of the MAC")])
+            axes.append(sw.Axis("cg", "--cg", values, ""))
+    ac = _load(aircraft)
+    res = sw.run_sweep(name, ac, axes)
+    keys = [k.strip() for q in (quantity or []) for k in q.split(",") if k.strip()]
+    if keys:
+        sw.check_keys(name, res, keys)
+    else:
+        keys = [k for k in sw.DEFAULT_KEYS[name] if k in res]
+    head, rows = sw.table(res, axes, keys)
+    if csv is not None:
+        from .files import check_output, write_text
+        from .loader import resolve
+
+        check_output(csv, "--csv", resolve(aircraft), (".csv",))
+        write_text(csv, sw.to_csv(head, rows))
+    if json:
+        sys.stdout.write(sw.to_json(name, res, axes, keys) + "\n")
+        return
+    sys.stdout.write(f"aerotrim sweep {name} — {res.aircraft_name} ({res.aircraft_file})\n")
+    sys.stdout.write(sw.to_text(head, rows))
+    for w in dict.fromkeys(res.warnings):
+        sys.stdout.write(f"warning: {w}\n")
+    if csv is not None:
+        sys.stdout.write(f"written: {csv}\n")
 
 
 @app.command()

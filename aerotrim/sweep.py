@@ -1,0 +1,163 @@
+"""Trade studies from the command line: one analysis over ranges of speed and cg.
+
+``aerotrim sweep trim twin --speed 150:300:25 --cg 0.2:0.35:0.05`` runs the analysis once, over
+numpy arrays (the grid of every speed with every cg), and prints one row per point with the
+quantities asked for. The numbers are the analysis's own records, shown in the report's units.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import __version__
+from . import units as u
+from .display import DISPLAY, sig
+from .equations import REGISTRY
+from .errors import InputError, Problem
+from .result import Result
+
+#: what a sweep of each command shows when no --quantity is given
+DEFAULT_KEYS = {
+    "trim": ("alpha_B", "delta_e", "L_H", "eta_p", "C_He", "H_eC"),
+    "oei": ("T_live", "P_star", "delta_r", "delta_a", "phi"),
+    "neutral-point": ("x_N_Np", "x_Nfree_Np", "SM", "SM_free"),
+}
+#: which ranges each command accepts
+VARIABLES = {"trim": ("speed", "cg"), "oei": ("speed",), "neutral-point": ("cg",)}
+MAX_POINTS = 100_000
+
+
+@dataclass(frozen=True)
+class Axis:
+    name: str  # "speed" or "cg"
+    option: str
+    values: np.ndarray  # SI
+    unit: str  # display unit ("" for the cg)
+
+
+def parse_range(text: str, option: str, dim: u.Dim, default_unit: str
+                ) -> tuple[np.ndarray, str]:
+    """``"150:300:25"`` (start:stop:step, stop included), ``"150,200,250"``, or one value;
+    a unit may follow the numbers (``"80:160:20 kt"``); bare numbers take ``default_unit``.
+
+    Returns the SI values and the unit they were written in (for the table's column)."""
+    m = re.match(r"^\s*([-+\d.,:]+(?:[eE][-+]?\d+)?)\s*(.*?)\s*$", text)
+    body, unit_text = (m.group(1), m.group(2)) if m else (text, "")
+    try:
+        unit = u.parse_unit(unit_text) if unit_text.strip() else u.parse_unit(default_unit)
+        if unit.dim != dim:
+            raise u.UnitError(f"the unit has the dimension of {u.dim_name(unit.dim)}, not "
+                              f"{u.dim_name(dim)}")
+        if ":" in body:
+            parts = [float(p) for p in body.split(":")]
+            if len(parts) != 3:
+                raise ValueError("start:stop:step needs three numbers")
+            start, stop, step = parts
+            if step <= 0 or stop < start:
+                raise ValueError("a range needs start <= stop and a positive step")
+            n = int(np.floor((stop - start) / step + 1e-9)) + 1
+            if n > MAX_POINTS:
+                raise ValueError(f"{n} points is more than {MAX_POINTS}")
+            values = start + step * np.arange(n)
+        else:
+            values = np.array([float(p) for p in body.split(",")])
+    except (ValueError, u.UnitError) as exc:
+        raise InputError([Problem(option, repr(text), "start:stop:step (stop included), a "
+                                  "comma-separated list, or one value, in "
+                                  f"{default_unit} unless a unit follows",
+                                  f"e.g. {option} 150:300:25 ({exc})")]) from None
+    if not np.all(np.isfinite(values)):
+        raise InputError([Problem(option, repr(text), "finite numbers", "give real values")])
+    return values * unit.factor, (unit_text.strip() or default_unit)
+
+
+def run_sweep(command: str, aircraft, axes: list[Axis], **options) -> Result:
+    """Run ``command`` once over the grid of ``axes`` (each axis along its own dimension)."""
+    from .analyses import run
+
+    if not axes:
+        raise InputError([Problem("sweep", "no range", "at least one of "
+                                  + ", ".join(f"--{v}" for v in VARIABLES[command]),
+                                  f"e.g. aerotrim sweep {command} twin "
+                                  f"--{VARIABLES[command][0]} …")])
+    n = int(np.prod([a.values.size for a in axes]))
+    if n > MAX_POINTS:
+        raise InputError([Problem("sweep", f"{n} points", f"at most {MAX_POINTS} points",
+                                  "use coarser steps")])
+    grids = np.meshgrid(*[a.values for a in axes], indexing="ij")
+    kwargs = {a.name: g for a, g in zip(axes, grids)}
+    return run(command, aircraft, **kwargs, **options)
+
+
+def _column(res: Result, key: str, shape) -> tuple[str, np.ndarray]:
+    eq = REGISTRY[key]
+    unit = DISPLAY.get(eq.dim, ("", None))[0]
+    values = np.broadcast_to(np.asarray(res[key].value, dtype=float), shape)
+    return unit, u.from_si(values, unit) if unit else values
+
+
+def table(res: Result, axes: list[Axis], keys: list[str]) -> tuple[list[str], np.ndarray]:
+    """Header and rows (one per grid point) in display units."""
+    shape = tuple(a.values.size for a in axes)
+    grids = np.meshgrid(*[a.values for a in axes], indexing="ij")
+    head, cols = [], []
+    for a, g in zip(axes, grids):
+        head.append(f"{a.name} [{a.unit}]" if a.unit else a.name)
+        cols.append(u.from_si(g, a.unit) if a.unit else g)
+    for key in keys:
+        unit, values = _column(res, key, shape)
+        eq = REGISTRY[key]
+        head.append(f"({eq.label}) {eq.symbol}" + (f" [{unit}]" if unit else ""))
+        cols.append(values)
+    return head, np.column_stack([np.ravel(c) for c in cols])
+
+
+def check_keys(command: str, res: Result, keys: list[str]) -> None:
+    bad = [k for k in keys if k not in res]
+    if bad:
+        near = [k for k in res.quantities if k.lower() in {b.lower() for b in bad}]
+        raise InputError([Problem("--quantity", ", ".join(bad),
+                                  f"keys of quantities that `aerotrim {command}` computes",
+                                  (f"did you mean {', '.join(near)}? " if near else "")
+                                  + "the keys: " + ", ".join(res.quantities))])
+
+
+def to_text(head: list[str], rows: np.ndarray) -> str:
+    cells = [[sig(float(x), 4) for x in row] for row in rows]
+    widths = [max(len(h), *(len(r[i]) for r in cells)) for i, h in enumerate(head)]
+    lines = ["  ".join(h.rjust(w) for h, w in zip(head, widths)),
+             "  ".join("-" * w for w in widths)]
+    lines += ["  ".join(c.rjust(w) for c, w in zip(r, widths)) for r in cells]
+    return "\n".join(lines) + "\n"
+
+
+def to_csv(head: list[str], rows: np.ndarray) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(head)
+    w.writerows([[repr(float(x)) for x in row] for row in rows])
+    return buf.getvalue()
+
+
+def to_json(command: str, res: Result, axes: list[Axis], keys: list[str]) -> str:
+    shape = tuple(a.values.size for a in axes)
+    doc = {
+        "aerotrim": __version__, "command": f"sweep {command}",
+        "aircraft": {"name": res.aircraft_name, "file": res.aircraft_file},
+        "axes": [{"name": a.name, "values": a.values.tolist(),
+                  "unit": "m/s" if a.name == "speed" else ""} for a in axes],
+        "quantities": [{"key": k, "symbol": REGISTRY[k].symbol, "eq": REGISTRY[k].label,
+                        "unit": REGISTRY[k].unit, "description": REGISTRY[k].name,
+                        "origin": res[k].origin,
+                        "values": np.broadcast_to(np.asarray(res[k].value, dtype=float),
+                                                  shape).tolist()} for k in keys],
+        "warnings": list(res.warnings),
+        "notes": list(res.notes),
+    }
+    return json.dumps(doc, ensure_ascii=False, indent=2)

@@ -1,0 +1,90 @@
+"""`aerotrim sweep`: one array run equals the single runs, and the table, CSV and JSON say so."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import aerotrim
+from aerotrim import units as u
+from aerotrim.cli import app
+from aerotrim.errors import InputError
+from aerotrim.sweep import parse_range
+
+runner = CliRunner()
+
+
+@pytest.mark.parametrize("text,expected,unit", [
+    ("150:300:50", [150, 200, 250, 300], "km/h"),
+    ("150:310:50", [150, 200, 250, 300], "km/h"),     # stop not on the grid: not passed
+    ("150,175", [150, 175], "km/h"),
+    ("200", [200], "km/h"),
+    ("100:140:20 kt", [100, 120, 140], "kt"),
+    ("100:140:20kt", [100, 120, 140], "kt"),
+])
+def test_parse_range(text, expected, unit):
+    values, shown = parse_range(text, "--speed", u.SPEED, "km/h")
+    assert shown == unit
+    assert values == pytest.approx([v * u.parse_unit(unit).factor for v in expected])
+
+
+@pytest.mark.parametrize("text", ["300:150:10", "150:300:0", "1:2", "fast", "150:300:10 kg",
+                                  "1:1000000000:1"])
+def test_parse_range_errors(text):
+    with pytest.raises(InputError, match="--speed"):
+        parse_range(text, "--speed", u.SPEED, "km/h")
+
+
+def test_grid_sweep_equals_single_runs(twin, tmp_path):
+    out = tmp_path / "s.csv"
+    r = runner.invoke(app, ["sweep", "trim", "twin", "--speed", "180,220", "--cg", "0.25,0.3",
+                            "-q", "alpha_B,delta_e", "--csv", str(out)])
+    assert r.exit_code == 0, r.output
+    rows = list(csv.reader(out.open(encoding="utf-8")))
+    assert rows[0] == ["speed [km/h]", "cg", "(44) α_B [deg]", "(45) δe [deg]"]
+    assert len(rows) == 5
+    for row in rows[1:]:
+        V, cg, a, d = map(float, row)
+        one = aerotrim.trim(twin, speed=V / 3.6, cg=cg)
+        assert a == pytest.approx(math.degrees(one.alpha_B), rel=1e-12)
+        assert d == pytest.approx(math.degrees(one.delta_e), rel=1e-12)
+
+
+def test_sweep_json(twin):
+    r = runner.invoke(app, ["sweep", "oei", "twin", "--speed", "170:210:20", "--json"])
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert doc["command"] == "sweep oei"
+    V = np.array(doc["axes"][0]["values"])
+    assert V == pytest.approx(np.array([170, 190, 210]) / 3.6)
+    q = {x["key"]: x for x in doc["quantities"]}
+    assert q["delta_r"]["unit"] == "rad" and q["delta_r"]["eq"] == "80"
+    # at 190 km/h, the seed's (80): δr = −0.1039 rad
+    assert q["delta_r"]["values"][1] == pytest.approx(-0.1039, abs=5e-5)
+
+
+def test_sweep_neutral_point_margin_falls_one_for_one():
+    r = runner.invoke(app, ["sweep", "neutral-point", "twin", "--cg", "0.2:0.4:0.1",
+                            "--json", "-q", "SM"])
+    doc = json.loads(r.stdout)
+    sm = doc["quantities"][0]["values"]
+    assert np.diff(sm) == pytest.approx([-0.1, -0.1])
+
+
+@pytest.mark.parametrize("args,option", [
+    (["sweep", "oei", "twin", "--cg", "0.3"], "--cg"),
+    (["sweep", "neutral-point", "twin", "--speed", "200"], "--speed"),
+    (["sweep", "trim", "twin"], "sweep"),
+    (["sweep", "trim", "twin", "--speed", "0:100:50"], "--speed"),
+    (["sweep", "trim", "twin", "--cg", "0.2:5:1"], "--cg"),
+    (["sweep", "trim", "twin", "--speed", "200", "-q", "alpha_b"], "--quantity"),
+    (["sweep", "trim", "twin", "--speed", "200", "--csv", "out.txt"], "--csv"),
+])
+def test_sweep_errors(args, option):
+    r = runner.invoke(app, args)
+    assert r.exit_code == 2 and option in r.stderr and "Traceback" not in r.output
