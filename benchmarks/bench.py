@@ -27,6 +27,7 @@ COMMANDS = [
     ["flaps", "twin.toml"],
     ["oei", "twin.toml", "--speed", "190"],
     ["explain", "44"],
+    ["sweep", "trim", "twin.toml", "--speed", "150:300:10", "--cg", "0.2:0.35:0.05"],
 ]
 
 
