@@ -118,14 +118,18 @@ AircraftArg = Annotated[str, typer.Argument(metavar="AIRCRAFT",
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object instead of the "
                                        "report.")]
 PlotOpt = Annotated[Optional[Path], typer.Option(
-    "--plot", metavar="FILE", help="Write the figures to FILE (.png, .svg or .pdf); see docs/plots.md.",
+    "--plot", metavar="FILE",
+    help="Write the figures to FILE (.png, .svg or .pdf); see docs/plots.md.",
     show_default=False)]
-CgOpt = Annotated[Optional[str], typer.Option("--cg", metavar="X", help="Centre of gravity, fraction of the "
+CgOpt = Annotated[Optional[str], typer.Option(
+    "--cg", metavar="X", help="Centre of gravity, fraction of the "
                                               "MAC (overrides aircraft.cg).", show_default=False)]
 SpeedOpt = Annotated[Optional[str], typer.Option(
-    "--speed", metavar="SPEED", help="Flight speed, km/h unless a unit is given ('108 kt', '55 m/s'); the file's "
+    "--speed", metavar="SPEED",
+    help="Flight speed, km/h unless a unit is given ('108 kt', '55 m/s'); the file's "
     "speed when absent.", show_default=False)]
-AltOpt = Annotated[Optional[str], typer.Option("--altitude", metavar="ALTITUDE", help="ISA pressure altitude, m "
+AltOpt = Annotated[Optional[str], typer.Option(
+    "--altitude", metavar="ALTITUDE", help="ISA pressure altitude, m "
                                                "unless a unit is given ('5000 ft').",
                                                show_default=False)]
 
@@ -192,7 +196,8 @@ def _emit(res, as_json: bool, plot: Optional[Path], aircraft=None) -> None:
 @app.command()
 @handled
 def trim(aircraft: AircraftArg, speed: SpeedOpt = None,
-         power: Annotated[Optional[str], typer.Option(metavar="POWER", help="Shaft power per engine, kW unless a "
+         power: Annotated[Optional[str], typer.Option(
+             metavar="POWER", help="Shaft power per engine, kW unless a "
                                                       "unit is given.", show_default=False)] = None,
          rpm: Annotated[Optional[str], typer.Option(metavar="RPM", help="Propeller speed, rpm.",
                                                     show_default=False)] = None,
@@ -230,7 +235,8 @@ def neutral_point(aircraft: AircraftArg, cg: CgOpt = None, json: JsonOpt = False
 @handled
 def flaps(aircraft: AircraftArg,
           delta_alpha0: Annotated[Optional[str], typer.Option(
-              "--delta-alpha0", metavar="ANGLE", help="Mean change of the zero-lift angle of the flapped "
+              "--delta-alpha0", metavar="ANGLE",
+              help="Mean change of the zero-lift angle of the flapped "
               "sections, deg unless a unit is given.", show_default=False)] = None,
           json: JsonOpt = False, plot: PlotOpt = None) -> None:
     """Zero-lift angle and fuselage moment with flaps down (question 3)."""
@@ -248,10 +254,12 @@ def flaps(aircraft: AircraftArg,
 @app.command()
 @handled
 def oei(aircraft: AircraftArg, speed: SpeedOpt = None,
-        eta_p: Annotated[Optional[str], typer.Option("--eta-p", metavar="ETA", help="Propulsive efficiency of "
+        eta_p: Annotated[Optional[str], typer.Option(
+            "--eta-p", metavar="ETA", help="Propulsive efficiency of "
                                                      "the live engine.",
                                                      show_default=False)] = None,
-        beta: Annotated[Optional[str], typer.Option(metavar="ANGLE", help="Sideslip angle, deg unless a unit is "
+        beta: Annotated[Optional[str], typer.Option(
+            metavar="ANGLE", help="Sideslip angle, deg unless a unit is "
                                                     "given.", show_default=False)] = None,
         dead: Annotated[Optional[Dead], typer.Option(help="Inoperative engine.",
                                                      show_default=False)] = None,
@@ -275,7 +283,8 @@ def oei(aircraft: AircraftArg, speed: SpeedOpt = None,
 @app.command("aircraft")
 @handled
 def aircraft_cmd(show: Annotated[Optional[str], typer.Option(
-        "--show", metavar="NAME", help="Print the file of this bundled aircraft.", show_default=False)] = None
+        "--show", metavar="NAME",
+        help="Print the file of this bundled aircraft.", show_default=False)] = None
                  ) -> None:
     """List the bundled aircraft (or print one with --show)."""
     from .loader import bundled_aircraft, load_aircraft, resolve
@@ -359,7 +368,8 @@ def sweep(command: Annotated[SweepCommand, typer.Argument(metavar="COMMAND", hel
 @app.command()
 @handled
 def report(aircraft: AircraftArg,
-           output: Annotated[Path, typer.Option("--output", "-o", metavar="FILE", help="File to write: .md "
+           output: Annotated[Path, typer.Option(
+               "--output", "-o", metavar="FILE", help="File to write: .md "
                                                 "(LaTeX math, figures as PNG beside it) or .pdf "
                                                 "(needs the pdf extra).", show_default=False)],
            hinge_form: Annotated[HingeForm, typer.Option(
@@ -376,7 +386,8 @@ def report(aircraft: AircraftArg,
 @app.command()
 @handled
 def export(aircraft: AircraftArg,
-           output: Annotated[str, typer.Option("--output", "-o", metavar="FILE", help="TOML file to write, or "
+           output: Annotated[str, typer.Option(
+               "--output", "-o", metavar="FILE", help="TOML file to write, or "
                                                "- for stdout.")] = "-") -> None:
     """Write the validated aircraft as TOML in SI, every default explicit."""
     from .export import to_toml
@@ -398,7 +409,8 @@ def export(aircraft: AircraftArg,
 
 @app.command()
 @handled
-def explain(term: Annotated[str, typer.Argument(metavar="LABEL", help="An equation label (44, 42a, A12), a "
+def explain(term: Annotated[str, typer.Argument(
+    metavar="LABEL", help="An equation label (44, 42a, A12), a "
                                                 "quantity key (alpha_B) or a symbol (x_N).")],
             aircraft: Annotated[Optional[str], typer.Option(
                 "--aircraft", metavar="AIRCRAFT", help="Also show the numbers for this aircraft.",

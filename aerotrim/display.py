@@ -29,8 +29,7 @@ DISPLAY: dict[u.Dim, tuple[str, str | None]] = {
     u.VOLUME: ("m^3", None),
 }
 
-PRETTY = {"m/s^2": "m/s²", "m^2": "m²", "m^3": "m³", "kg/m^3": "kg/m³", "N*m": "N·m", "1/rad": "1/rad",
-          "1/deg": "1/deg"}
+PRETTY = {"m/s^2": "m/s²", "m^2": "m²", "m^3": "m³", "kg/m^3": "kg/m³", "N*m": "N·m"}
 
 
 def sig(x: float, digits: int = 4) -> str:

@@ -50,7 +50,7 @@ def _seed(n: str) -> str:
 
 
 _E: list[Equation] = [
-    # flight condition ------------------------------------------------------------------
+    # flight condition ----------------------------------------------------------------------------
     Equation("rho", "A1", "ρ", "air density", u.DENSITY,
              "ρ = ρ0 (1 − L h/T0)^(g0/(R L) − 1)  (ISA troposphere), or the file's density",
              ("conditions.altitude", "conditions.density"), f.isa_density,
@@ -67,7 +67,7 @@ _E: list[Equation] = [
              f.dynamic_pressure, _seed("6"), commands=(TRIM,)),
     Equation("CL", "5", "C_L", "trim lift coefficient", D, "C_L = W/(q∞ S)", ("W", "q", "S"),
              f.lift_coefficient, _seed("3") + " and (5)", commands=(TRIM,)),
-    # wing ----------------------------------------------------------------------------------
+    # wing ----------------------------------------------------------------------------------------
     Equation("cbar", "9", "c̄", "mean aerodynamic chord", u.LENGTH,
              "c̄ = (2/3) c_r (1 + λ + λ²)/(1 + λ)", ("wing.root_chord", "wing.taper_ratio"),
              f.mean_aerodynamic_chord, _seed("9"), overridable=True,
@@ -81,11 +81,11 @@ _E: list[Equation] = [
     Equation("CL0_W", "12", "C_L0,W", "wing lift at α_B = 0", D, "C_L0,W = C_Lα,W (i_W − α0L,W)",
              ("CLa_W", "wing.incidence", "wing.zero_lift_angle"), f.wing_cl0,
              _seed("8") + " and (12)", overridable=True, commands=LONG),
-    # wing-body -------------------------------------------------------------------------------
+    # wing-body -----------------------------------------------------------------------------------
     Equation("xac_WB", "14", "x̂_ac,WB", "wing–body aerodynamic centre (fraction of MAC)", D,
              "x̂_ac,WB = x̂_ac,W − C_Mα,f / C_Lα,W", ("wing.ac", "fuselage.cm_alpha", "CLa_W"),
              f.wing_body_ac, _seed("13") + " and (14)", overridable=True, commands=LONG),
-    # horizontal tail -------------------------------------------------------------------------
+    # horizontal tail -----------------------------------------------------------------------------
     Equation("l_H", "15", "l_H", "tail arm from the cg", u.LENGTH,
              "l_H = c̄ [(x̂_ac,H − x̂_ac,W) − (x̂_cg − x̂_ac,W)]",
              ("cbar", "htail.distance_from_wing_ac", "aircraft.cg", "wing.ac"), f.tail_arm,
@@ -107,7 +107,7 @@ _E: list[Equation] = [
              "C_Lα,H = C_lα,H / (1 + C_lα,H/(π AR_H e_H))",
              ("htail.airfoil_lift_slope", "AR_H", "htail.oswald"), f.finite_lift_slope,
              _seed("21"), overridable=True, commands=LONG),
-    # derivatives -----------------------------------------------------------------------------
+    # derivatives ---------------------------------------------------------------------------------
     Equation("CM_alpha", "22", "C_Mα", "pitch stiffness, stick fixed, without propulsion", SLOPE,
              "C_Mα = C_Lα,W (x̂_cg − x̂_ac,WB) − C_Lα,H (1 − dε/dα) η_H V̄_H",
              ("CLa_W", "aircraft.cg", "xac_WB", "CLa_H", "deps_dalpha",
@@ -124,7 +124,7 @@ _E: list[Equation] = [
              ("wing.cm_ac", "fuselage.cm0", "CL0_W", "aircraft.cg", "xac_WB", "CLa_H",
               "htail.dynamic_pressure_ratio", "V_H", "eps0"), f.cm_zero, _seed("26"),
              overridable=True, commands=LONG),
-    # propulsion --------------------------------------------------------------------------------
+    # propulsion ----------------------------------------------------------------------------------
     Equation("CD", "28", "C_D", "trim drag coefficient", D, "C_D = C_D0 + C_L²/(π AR_W e_tot)",
              ("aircraft.cd0", "CL", "AR", "aircraft.oswald"), f.drag_coefficient, _seed("28"),
              commands=(TRIM,)),
@@ -167,7 +167,8 @@ _E: list[Equation] = [
              commands=(TRIM,)),
     Equation("a22", "42e", "a22", "moment equation, δe coefficient", SLOPE, "a22 = C_Mδe",
              ("CM_de",), None, _seed("42e"), commands=(TRIM,)),
-    Equation("b2", "42f", "b2", "moment equation, known term", D, "b2 = −(C_M0 + C_MiH i_H + C_M,T)",
+    Equation("b2", "42f", "b2", "moment equation, known term", D,
+             "b2 = −(C_M0 + C_MiH i_H + C_M,T)",
              ("CM0", "CM_iH", "htail.incidence", "CM_T"), f.b2, _seed("42f"), commands=(TRIM,)),
     Equation("alpha_B", "44", "α_B", "trim angle of attack of the fuselage reference line", ANG,
              "α_B = (b1 a22 − a12 b2)/(a11 a22 − a12 a21)",
@@ -181,7 +182,7 @@ _E: list[Equation] = [
              "N_p = q∞ S_p dC_Np/dα_p (1 + dε_u/dα_B) α_B",
              ("q", "S_p", "propulsion.normal_force_slope", "propulsion.upwash_gradient",
               "alpha_B"), f.normal_force, _seed("32"), commands=(TRIM,)),
-    # tail load and hinge moment -------------------------------------------------------------------
+    # tail load and hinge moment ------------------------------------------------------------------
     Equation("CL_WB", "36", "C_L,WB", "wing–body lift coefficient at trim", D,
              "C_L,WB = C_L0,W + C_Lα,W α_B", ("CL0_W", "CLa_W", "alpha_B"),
              f.wing_lift_coefficient, _seed("36"), commands=(TRIM,)),
@@ -214,7 +215,7 @@ _E: list[Equation] = [
              f.hinge_moment, _seed("49") + " and (51)", commands=(TRIM,)),
     Equation("H_eC", "52", "H_e,C", "control hinge moment to hold the elevator", u.MOMENT,
              "H_e,C = −H_e,A", ("H_eA",), None, _seed("52"), commands=(TRIM,)),
-    # flaps ------------------------------------------------------------------------------------------
+    # flaps ---------------------------------------------------------------------------------------
     Equation("S_flap_planform", "A7", "S_flap,planform", "flapped area from the planform",
              u.AREA, "S_flap = 2 ∫ c(y) dy over η_flap,inner·b/2 … η_flap,outer·b/2",
              ("wing.span", "wing.root_chord", "wing.taper_ratio", "wing.flap.eta_inner",
@@ -223,7 +224,8 @@ _E: list[Equation] = [
     Equation("S_flap", "A8", "S_flap", "flapped area used in (53)", u.AREA,
              "S_flap (given), else S_flap,planform", ("wing.flap.area", "S_flap_planform"), None,
              "question 3 gives S_flap = 5.71 m²", commands=(FLAPS,)),
-    Equation("S_flap_diff", "A9", "ΔS_flap/S_flap,planform", "given flapped area against the planform "
+    Equation("S_flap_diff", "A9", "ΔS_flap/S_flap,planform",
+             "given flapped area against the planform "
              "integral", D, "(S_flap − S_flap,planform)/S_flap,planform",
              ("S_flap", "S_flap_planform"), None, "consistency check", commands=(FLAPS,)),
     Equation("alpha0_flap", "53", "α0L,W,flap", "wing zero-lift angle with flaps down", ANG,
@@ -234,7 +236,7 @@ _E: list[Equation] = [
              "down", D, "C_M0,f,flap = C_M0,f + C_Mα,f (α0L,W,flap − α0L,W)",
              ("fuselage.cm0", "fuselage.cm_alpha", "alpha0_flap", "wing.zero_lift_angle"),
              f.flapped_fuselage_cm0, _seed("54"), commands=(FLAPS,)),
-    # neutral points -----------------------------------------------------------------------------------
+    # neutral points ------------------------------------------------------------------------------
     Equation("CL_alpha", "56", "C_Lα", "lift-curve slope of the complete aircraft", SLOPE,
              "C_Lα = C_Lα,W + C_Lα,H (1 − dε/dα)(S_H/S) η_H",
              ("CLa_W", "CLa_H", "deps_dalpha", "S_H", "S", "htail.dynamic_pressure_ratio"),
@@ -307,7 +309,7 @@ _E: list[Equation] = [
     Equation("cg_travel_free", "A17", "ΔX'_cg", "aft cg travel before the stick-free margin "
              "vanishes", u.LENGTH, "ΔX'_cg = SM' c̄", ("SM_free", "cbar"), None, "from A15",
              commands=(NP,)),
-    # engine out --------------------------------------------------------------------------------------
+    # engine out ----------------------------------------------------------------------------------
     Equation("rho_star", "A1", "ρ", "air density", u.DENSITY,
              "ρ = ρ0 (1 − L h/T0)^(g0/(R L) − 1)  (ISA troposphere), or the file's density",
              ("conditions.altitude", "conditions.density"), f.isa_density,

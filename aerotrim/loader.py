@@ -311,7 +311,8 @@ def _example(meta: dict) -> str:
 def _unit_fix(raw: Any, meta: dict, path: str) -> str:
     key = path.rsplit(".", 1)[-1]
     if meta["dim"] == u.DIMENSIONLESS and isinstance(raw, str):
-        return f"a dimensionless value is a bare number: {key} = {raw.split()[0] if raw.split() else '0.5'}"
+        number = raw.split()[0] if raw.split() else "0.5"
+        return f"a dimensionless value is a bare number: {key} = {number}"
     if isinstance(raw, (int, float)) and not isinstance(raw, bool):
         example = _example(meta).strip('"').split()
         unit = example[1] if len(example) > 1 else ""

@@ -57,7 +57,8 @@ def mutated_files(draw):
         elif action == "value":
             lines[i] = f"{key} = {draw(junk_values)}"
         else:
-            lines[i] = f'"{key}é" = "ünïcødé {draw(st.text(max_size=5)).replace(chr(92), "").replace(chr(34), "")}"'
+            junk = draw(st.text(max_size=5)).replace(chr(92), "").replace(chr(34), "")
+            lines[i] = f'"{key}é" = "ünïcødé {junk}"'
     return "\n".join(lines) + "\n"
 
 
