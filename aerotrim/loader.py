@@ -287,6 +287,8 @@ def _show(raw: Any) -> str:
 def _expect(meta: dict) -> str:
     if meta["choices"]:
         return "one of " + ", ".join(meta["choices"])
+    if meta.get("text"):
+        return "a string in quotes"
     if meta["integer"]:
         return "a whole number"
     dim = meta["dim"]

@@ -214,3 +214,8 @@ def test_toml_date_is_not_a_number(write):
     # found by the property tests: a TOML date reached the unit parser as a datetime.date
     assert_input_error(run("trim", write(replace={'mass = "2500 kg"': "mass = 1979-05-27"})),
                        "aircraft.mass", "date is not a number")
+
+
+def test_missing_name_asks_for_a_string(write, twin_text):
+    text = twin_text.replace('name = "Light propeller twin"\n', "")
+    assert_input_error(run("trim", write(text)), "name", "a string in quotes")
