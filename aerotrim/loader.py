@@ -147,9 +147,10 @@ def _read_table(cls, table: dict, prefix: str, problems: list[Problem]) -> dict[
             continue
         if not present:
             if meta["required"]:
+                doc = meta["doc"].split(";")[0]
                 problems.append(Problem(path, "nothing (the key is missing)",
-                                        f"{meta['doc'].lower()}, {_expect(meta)}",
-                                        f"add {name} = {_example(meta)}"))
+                                        f"{doc} ({_kind(meta)})",
+                                        f"add {name} = {_example(meta, path)}"))
             continue
         value = _read_value(table[name], meta, path, problems)
         if value is not None:
@@ -161,16 +162,16 @@ def _read_value(raw: Any, meta: dict, path: str, problems: list[Problem]) -> Any
     dim = meta["dim"]
     if isinstance(raw, dict):
         problems.append(Problem(path, "a table", f"a single value, {_expect(meta)}",
-                                f"write {path.rsplit('.', 1)[-1]} = {_example(meta)}"))
+                                f"write {path.rsplit('.', 1)[-1]} = {_example(meta, path)}"))
         return None
     if isinstance(raw, list):
         problems.append(Problem(path, f"a list ({_show(raw)})", f"a single value, {_expect(meta)}",
-                                f"write {path.rsplit('.', 1)[-1]} = {_example(meta)}"))
+                                f"write {path.rsplit('.', 1)[-1]} = {_example(meta, path)}"))
         return None
     if meta.get("text"):
         if not isinstance(raw, str):
             problems.append(Problem(path, _show(raw), f"a string, {_expect(meta)}",
-                                    f"write {path.rsplit('.', 1)[-1]} = {_example(meta)}"))
+                                    f"write {path.rsplit('.', 1)[-1]} = {_example(meta, path)}"))
             return None
         if meta["choices"] and raw not in meta["choices"]:
             near = _close(raw, meta["choices"], n=1)
@@ -182,7 +183,7 @@ def _read_value(raw: Any, meta: dict, path: str, problems: list[Problem]) -> Any
     if meta["integer"]:
         if isinstance(raw, bool) or not isinstance(raw, int):
             problems.append(Problem(path, _show(raw), "a whole number",
-                                    f"write {path.rsplit('.', 1)[-1]} = {_example(meta)}"))
+                                    f"write {path.rsplit('.', 1)[-1]} = {_example(meta, path)}"))
             return None
         value: float = raw
     else:
@@ -298,7 +299,24 @@ def _expect(meta: dict) -> str:
     return f"a {u.dim_name(dim)} with its unit, e.g. {what}"
 
 
-def _example(meta: dict) -> str:
+def _kind(meta: dict) -> str:
+    if meta["choices"]:
+        return "one of " + ", ".join(meta["choices"])
+    if meta.get("text"):
+        return "a string"
+    if meta["integer"]:
+        return "a whole number"
+    if meta["dim"] == u.DIMENSIONLESS:
+        return "a number"
+    return f"a {u.dim_name(meta['dim'])} with its unit"
+
+
+def _example(meta: dict, path: str = "") -> str:
+    """A value to show in a fix: the bundled seed twin's own value for this key when it has
+    one, so the example carries a real unit and magnitude; else a generic one."""
+    seed = _seed_value(path) if path else None
+    if seed is not None:
+        return f'"{seed}"' if isinstance(seed, str) else repr(seed)
     if meta.get("example") is not None:
         ex = meta["example"]
         return f'"{ex}"' if isinstance(ex, str) else str(ex)
@@ -310,16 +328,34 @@ def _example(meta: dict) -> str:
     return u.DIM_EXAMPLES.get(dim, '"1 m"').split(" (")[0]
 
 
+_SEED_DOC: dict | None = None
+
+
+def _seed_value(path: str):
+    global _SEED_DOC
+    if _SEED_DOC is None:
+        try:
+            _SEED_DOC = tomllib.loads((bundled_dir() / "twin.toml").read_text(encoding="utf-8"))
+        except (OSError, tomllib.TOMLDecodeError, TypeError):
+            _SEED_DOC = {}
+    node: Any = _SEED_DOC
+    for part in path.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return None if isinstance(node, (dict, list)) else node
+
+
 def _unit_fix(raw: Any, meta: dict, path: str) -> str:
     key = path.rsplit(".", 1)[-1]
     if meta["dim"] == u.DIMENSIONLESS and isinstance(raw, str):
         number = raw.split()[0] if raw.split() else "0.5"
         return f"a dimensionless value is a bare number: {key} = {number}"
     if isinstance(raw, (int, float)) and not isinstance(raw, bool):
-        example = _example(meta).strip('"').split()
+        example = _example(meta, path).strip('"').split()
         unit = example[1] if len(example) > 1 else ""
         return f'write the unit in a string: {key} = "{raw:g} {unit}"'
-    return f"write {key} = {_example(meta)}"
+    return f"write {key} = {_example(meta, path)}"
 
 
 def _range_violation(v: float, meta: dict) -> str:
