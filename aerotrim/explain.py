@@ -60,6 +60,9 @@ def _one(eq: Equation, aircraft: Aircraft | None) -> str:
     if res is not None and eq.key in res:
         q = res[eq.key]
         lines.append(f"  value     {fmt(q.value, eq.dim)}  ({q.origin}, {aircraft.name})")
+    elif res is not None:
+        lines.append(f"  value     not computed for {aircraft.name}: the notes of "
+                     f"`aerotrim {eq.commands[0]}` say why")
     if eq.depends:
         lines.append("  depends on" + (" (file data in SI):" if res is not None else ":"))
         rows = []

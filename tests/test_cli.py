@@ -203,3 +203,8 @@ def test_every_bundled_aircraft_runs_every_command(name, command):
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
     assert doc["quantities"] and doc["answers"]
+
+
+def test_explain_says_when_a_quantity_is_not_computed():
+    r = runner.invoke(app, ["explain", "32", "--aircraft", "jet-trainer"])
+    assert r.exit_code == 0 and "not computed for" in r.stdout   # jets have no N_p
