@@ -136,3 +136,18 @@ def test_override_replaces_an_estimate(jet):
     assert r["deps_dalpha"].origin == "given"
     assert r.deps_dalpha == 0.5
     assert r.CM_alpha == pytest.approx(CLaW * (xcg - xacWB) - CLaH * 0.5 * eta * VH)
+
+
+def test_given_cm_alpha_carries_into_the_stick_free_slope(jet):
+    plain = neutral_point(jet)
+    # giving the estimated value back changes nothing: the two forms of (60) agree
+    same = neutral_point(aerotrim.loads_aircraft(
+        JET + f'\n[overrides]\nCM_alpha = "{plain.CM_alpha!r} 1/rad"\n'))
+    assert same.CM_alpha_free == pytest.approx(plain.CM_alpha_free, rel=1e-12)
+    assert same.CL_alpha_free == pytest.approx(plain.CL_alpha_free, rel=1e-12)
+    # a wind-tunnel C_Mα 0.2/rad less stable moves both neutral points by 0.2/C_Lα
+    shifted = neutral_point(aerotrim.loads_aircraft(
+        JET + f'\n[overrides]\nCM_alpha = "{plain.CM_alpha + 0.2!r} 1/rad"\n'))
+    assert shifted.x_N == pytest.approx(plain.x_N - 0.2 / plain.CL_alpha, rel=1e-12)
+    assert shifted.x_Nfree == pytest.approx(plain.x_Nfree - 0.2 / plain.CL_alpha_free,
+                                            rel=1e-12)

@@ -43,8 +43,20 @@ def neutral_point(aircraft: Aircraft, *, cg=None) -> Result:
     if free:
         r.group("Stick-free neutral point")
         F = r.calc("F", f.free_elevator_factor, h.elevator_tau, h.hinge_alpha, h.hinge_delta)
-        CMa_f = r.put("CM_alpha_free", f.cm_alpha(CLa_W, xcg, xac_WB, CLa_H, deda, eta, V_H, F))
-        CLa_f = r.put("CL_alpha_free", f.total_lift_slope(CLa_W, CLa_H, deda, SH, S, eta, F))
+        if {"CM_alpha", "CL_alpha"} & set(ac.overrides):
+            # a given C_Mα or C_Lα carries over: (60) is the stick-fixed slope less the part of
+            # the tail's contribution that the floating elevator gives up, (1 − F)
+            tail = CLa_H * (1.0 - deda) * eta
+            CMa_f = r.put("CM_alpha_free", CMa + (1.0 - F) * tail * V_H)
+            CLa_f = r.put("CL_alpha_free", CLa - (1.0 - F) * tail * SH / S)
+            r.note("C'_Mα and C'_Lα (60) follow from the given C_Mα / C_Lα: "
+                   "C'_Mα = C_Mα + (1 − F) C_Lα,H (1 − dε/dα) η_H V̄_H, "
+                   "C'_Lα = C_Lα − (1 − F) C_Lα,H (1 − dε/dα) η_H S_H/S.")
+        else:
+            CMa_f = r.put("CM_alpha_free",
+                          f.cm_alpha(CLa_W, xcg, xac_WB, CLa_H, deda, eta, V_H, F))
+            CLa_f = r.put("CL_alpha_free",
+                          f.total_lift_slope(CLa_W, CLa_H, deda, SH, S, eta, F))
         x_Nf = r.put("x_Nfree", f.neutral_point(xcg, CMa_f, CLa_f))
         x_Nfa = r.put("x_Nfree_approx",
                       f.neutral_point_approx(xac_WB, eta, V_H, CLa_H, CLa_W, deda, F))
