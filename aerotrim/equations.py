@@ -35,9 +35,6 @@ class Equation:
         """SI unit string (JSON spelling)."""
         return u.SI_UNIT[self.dim]
 
-    @property
-    def is_seed(self) -> bool:
-        return not self.label.startswith("A")
 
 
 D, ANG, SLOPE = u.DIMENSIONLESS, u.ANGLE, u.PER_ANGLE

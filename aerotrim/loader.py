@@ -170,7 +170,7 @@ def _read_value(raw: Any, meta: dict, path: str, problems: list[Problem]) -> Any
         return None
     if meta.get("text"):
         if not isinstance(raw, str):
-            problems.append(Problem(path, _show(raw), f"a string, {_expect(meta)}",
+            problems.append(Problem(path, _show(raw), _expect(meta),
                                     f"write {path.rsplit('.', 1)[-1]} = {_example(meta, path)}"))
             return None
         if meta["choices"] and raw not in meta["choices"]:
@@ -286,17 +286,11 @@ def _show(raw: Any) -> str:
 
 
 def _expect(meta: dict) -> str:
-    if meta["choices"]:
-        return "one of " + ", ".join(meta["choices"])
-    if meta.get("text"):
-        return "a string in quotes"
-    if meta["integer"]:
-        return "a whole number"
-    dim = meta["dim"]
-    what = u.DIM_EXAMPLES.get(dim, u.dim_name(dim))
-    if dim == u.DIMENSIONLESS:
-        return what
-    return f"a {u.dim_name(dim)} with its unit, e.g. {what}"
+    """What a value should be, with examples of its units."""
+    kind = _kind(meta)
+    if meta["choices"] or meta.get("text") or meta["integer"]:
+        return kind
+    return f"{kind}, e.g. {u.DIM_EXAMPLES.get(meta['dim'], u.dim_name(meta['dim']))}"
 
 
 def _kind(meta: dict) -> str:

@@ -27,7 +27,6 @@ HAT, BAR = "\u0302", "\u0304"
 DIGITS = "0123456789"
 FUNCTIONS = {"sin": "sin", "cos": "cos", "tan": "tan", "asin": "arcsin", "exp": "exp"}
 SUB_CHARS = re.compile(r"[A-Za-z0-9,'∗" + "".join(GREEK) + "]")
-LETTER = re.compile(r"[A-Za-z" + "".join(GREEK) + "]")
 OPS_LATEX = {"−": "-", "·": r"\cdot ", "…": r"\ldots ", "≈": r"\approx ", "∫": r"\int ",
              "∞": r"\infty ", "∗": "^{*}", "%": r"\%", "[": "[", "]": "]", "|": "|"}
 

@@ -125,9 +125,6 @@ class Recorder:
     def given(self, key: str, value: Any) -> Any:
         return self.put(key, value, origin="given")
 
-    def has(self, key: str) -> bool:
-        return key in self.result.quantities
-
     def warn(self, text: str) -> None:
         self.result.warnings.append(text)
 

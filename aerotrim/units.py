@@ -57,7 +57,7 @@ DIM_NAMES: dict[Dim, str] = {
 
 #: Example units shown in error messages, per dimension.
 DIM_EXAMPLES: dict[Dim, str] = {
-    DIMENSIONLESS: "a bare number, e.g. 0.87",
+    DIMENSIONLESS: "0.87 (a bare number, no quotes)",
     LENGTH: '"13.80 m" (m, cm, mm, km, ft, in)',
     AREA: '"19.0 m^2" (m^2, ft^2, in^2)',
     MASS: '"2500 kg" (kg, g, lb, t)',
@@ -78,9 +78,6 @@ G0 = 9.80665  # standard gravity [m/s^2], for kgf and lbf
 _FT = 0.3048
 _LB = 0.45359237
 
-
-def _d(length=0, mass=0, time=0, angle=0, temp=0) -> Dim:
-    return (length, mass, time, angle, temp)
 
 
 #: symbol -> (factor to SI, dimension)

@@ -6,6 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from .. import formulas as f
+from .. import units as u
+from ..display import fmt, sig
 from ..errors import InputError, Problem
 from ..model import Aircraft
 from ..result import Recorder, Result
@@ -124,3 +126,24 @@ def normal_force_slope(r: Recorder, ac: Aircraft, S, cbar):
 def _plain(v):
     a = np.asarray(v)
     return float(a) if a.ndim == 0 else a
+
+
+def warn_engine_limits(r: Recorder, ac: Aircraft, thrust_each=None, power_each=None,
+                       who: str = "each engine", consequence: str = "") -> None:
+    """Warn when the thrust or shaft power of one engine exceeds the file's maximum."""
+    p = ac.propulsion
+    tail = f": {consequence}" if consequence else "."
+    if thrust_each is not None and p.max_thrust is not None and np.any(thrust_each > p.max_thrust):
+        r.warn(f"Thrust of {who} {sig(float(np.max(thrust_each)), 4)} N exceeds "
+               f"propulsion.max_thrust = {sig(p.max_thrust, 4)} N{tail}")
+    if power_each is not None and p.max_power is not None and np.any(power_each > p.max_power):
+        r.warn(f"Shaft power of {who} {sig(float(np.max(power_each)) / 1e3, 4)} kW exceeds "
+               f"propulsion.max_power = {sig(p.max_power / 1e3, 4)} kW{tail}")
+
+
+def warn_stop(r: Recorder, name: str, deflection, stop, consequence: str) -> None:
+    """Warn when a control deflection is beyond its stop (when the file gives one)."""
+    if stop is not None and np.any(np.abs(deflection) > stop):
+        r.warn(f"The {name} deflection {fmt(float(np.max(np.abs(deflection))), u.ANGLE, 3, False)}"
+               f" (magnitude) is beyond the stop of {fmt(stop, u.ANGLE, 3, False)}: "
+               f"{consequence}.")

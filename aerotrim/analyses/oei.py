@@ -7,12 +7,12 @@ import numpy as np
 
 from .. import formulas as f
 from .. import units as u
-from ..display import fmt, sig
+from ..display import fmt
 from ..errors import AnalysisError, InputError, Problem
 from ..model import Aircraft
 from ..result import Answer
 from .common import (atmosphere, check_positive, gravity, new_result, require,
-                     wing_chord_and_slope, wing_geometry)
+                     warn_engine_limits, warn_stop, wing_chord_and_slope, wing_geometry)
 
 DEAD = ("left", "right")
 
@@ -62,9 +62,8 @@ def oei(aircraft: Aircraft, speed=None, *, eta_p=None, beta=None, dead=None, alt
     CD = r.put("CD_star", f.drag_coefficient(ac.aircraft.cd0, CL, AR, ac.aircraft.oswald))
     T = r.put("T_star", f.drag(CD, q, S))
     T_e = r.put("T_live", T / (p.engines - 1))
-    if p.max_thrust is not None and np.any(T_e > p.max_thrust):
-        r.warn(f"Thrust required of each live engine {sig(float(np.max(T_e)), 4)} N exceeds "
-               f"propulsion.max_thrust = {sig(p.max_thrust, 4)} N.")
+    warn_engine_limits(r, ac, thrust_each=T_e, who="each live engine",
+                       consequence="the speed cannot be held")
     if p.type == "propeller":
         if eta_p is None:
             r.note("No propulsive efficiency given (engine_out.propulsive_efficiency or "
@@ -76,10 +75,8 @@ def oei(aircraft: Aircraft, speed=None, *, eta_p=None, beta=None, dead=None, alt
                                           "give an efficiency such as 0.8")])
             res.conditions["propulsive_efficiency"] = eta_p
             P = r.put("P_star", f.power_required(T_e, V, eta_p))
-            if p.max_power is not None and np.any(P > p.max_power):
-                r.warn(f"Shaft power required of the live engine "
-                       f"{sig(float(np.max(P)) / 1e3, 4)} kW exceeds propulsion.max_power = "
-                       f"{sig(p.max_power / 1e3, 4)} kW: the speed cannot be held.")
+            warn_engine_limits(r, ac, power_each=P, who="the live engine",
+                               consequence="the speed cannot be held")
     N_mot = r.put("N_mot", f.engine_yaw_moment(T_e, p.thrust_y, dead_left))
     CNT = r.put("CN_T", f.yaw_coefficient(N_mot, q, S, w.span))
     r.note("As in the seed, the asymmetric thrust is taken to give no rolling moment "
@@ -144,10 +141,8 @@ def oei(aircraft: Aircraft, speed=None, *, eta_p=None, beta=None, dead=None, alt
 
     for name, value, stop in (("rudder", dr, v.rudder_max_deflection),
                               ("aileron", da, al.max_deflection)):
-        if stop is not None and np.any(np.abs(value) > stop):
-            r.warn(f"The {name} deflection {fmt(float(np.max(np.abs(value))), u.ANGLE, 3, False)}"
-                   f" (magnitude) is beyond its stop of {fmt(stop, u.ANGLE, 3, False)}: the "
-                   "aircraft cannot be trimmed at this speed (below the minimum control speed).")
+        warn_stop(r, name, value, stop, "the aircraft cannot be trimmed at this speed (below "
+                  "the minimum control speed)")
     if np.ndim(dr) == 0:
         _answers(res, dead, float(dr), float(da))
     return res

@@ -14,7 +14,8 @@ from ..errors import AnalysisError, InputError, Problem
 from ..model import Aircraft
 from ..result import Answer, Result
 from .common import (atmosphere, check_positive, gravity, longitudinal, new_result,
-                     normal_force_slope, require, wing_chord_and_slope, wing_geometry)
+                     normal_force_slope, require, warn_engine_limits, warn_stop,
+                     wing_chord_and_slope, wing_geometry)
 
 HINGE_FORMS = ("seed", "textbook")
 
@@ -82,7 +83,7 @@ def trim(aircraft: Aircraft, speed=None, *, power=None, rpm=None, cg=None, altit
                 check_positive("rotational speed", "--rpm", rpm)
                 r.put("J", f.advance_ratio(V, rpm, p.propeller_diameter))
                 res.conditions["rpm"] = u.from_si(rpm, "rpm")
-        _check_power_thrust(r, ac, T, power)
+        warn_engine_limits(r, ac, T / max(p.engines, 1), power)
         CMT = r.put("CM_T", f.cm_thrust(T, p.thrust_z or 0.0, q, S, cbar))
     dCM_Np = normal_force_slope(r, ac, S, cbar)
 
@@ -153,17 +154,6 @@ def _hinge(r, ac, form, alpha_H, delta_e, q, SH) -> bool:
     return True
 
 
-def _check_power_thrust(r, ac, T, power):
-    p = ac.propulsion
-    n = max(p.engines, 1)
-    if p.max_thrust is not None and np.any(T / n > p.max_thrust):
-        r.warn(f"Thrust required per engine {sig(float(np.max(T / n)), 4)} N exceeds "
-               f"propulsion.max_thrust = {sig(p.max_thrust, 4)} N.")
-    if p.max_power is not None and power is not None and np.any(power > p.max_power):
-        r.warn(f"Shaft power {sig(float(np.max(power)) / 1e3, 4)} kW exceeds "
-               f"propulsion.max_power = {sig(p.max_power / 1e3, 4)} kW.")
-
-
 LINEAR_ALPHA = np.radians(15.0)  # beyond it the linear lift and moment model is not credible
 
 
@@ -172,11 +162,8 @@ def _limits(r, ac, CL_WB, alpha_B, delta_e):
         r.warn(f"|α_B| = {fmt(float(np.max(np.abs(alpha_B))), u.ANGLE, 3, False)} exceeds 15 deg: "
                "outside the linear aerodynamics the trim equations assume (check the speed; "
                "give aircraft.cl_max for a stall check).")
-    stop = ac.htail.elevator_max_deflection
-    if stop is not None and np.any(np.abs(delta_e) > stop):
-        r.warn(f"Trim elevator δe = {fmt(float(np.max(np.abs(delta_e))), u.ANGLE, 3, False)} "
-               f"(magnitude) is beyond the stop of {fmt(stop, u.ANGLE, 3, False)}: the aircraft "
-               "cannot be trimmed at this condition.")
+    warn_stop(r, "elevator", delta_e, ac.htail.elevator_max_deflection,
+              "the aircraft cannot be trimmed at this condition")
     clmax = ac.aircraft.cl_max
     if clmax is not None and np.any(CL_WB > clmax):
         r.warn(f"Wing–body lift coefficient {sig(float(np.max(CL_WB)), 3)} at α_B = "
